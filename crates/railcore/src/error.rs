@@ -1,0 +1,80 @@
+//! The one error type of railcore. Every variant carries the data a user needs to find the
+//! cause (the argument's name and value, or the time and residual of a failed step); the
+//! binding crate turns them into Python exceptions once.
+
+/// Result alias used throughout railcore.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Everything that can go wrong in railcore.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// An argument outside its valid range (non-positive, non-finite, z <= z0, ...).
+    #[error("invalid {name} = {value}: {reason}")]
+    InvalidArgument {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+    /// A name (component, terrain, model, method) that railcore does not know.
+    #[error("unknown {kind} {value:?}; expected one of {expected}")]
+    UnknownName {
+        kind: &'static str,
+        value: String,
+        expected: &'static str,
+    },
+    /// Arrays whose lengths do not fit together.
+    #[error("shape mismatch: {name} has length {found}, expected {expected}")]
+    ShapeMismatch {
+        name: &'static str,
+        found: usize,
+        expected: usize,
+    },
+    /// A NaN or infinity inside an input array.
+    #[error("non-finite value in {name} at index {index}: {value}")]
+    NonFinite {
+        name: &'static str,
+        index: usize,
+        value: f64,
+    },
+    /// A numerical factorization that could not be completed.
+    #[error("factorization failed for {what} at frequency {frequency} Hz")]
+    Factorization { what: &'static str, frequency: f64 },
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub fn positive(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidArgument {
+            name,
+            value,
+            reason: "must be finite and > 0",
+        })
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub fn non_negative(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidArgument {
+            name,
+            value,
+            reason: "must be finite and >= 0",
+        })
+    }
+}
+
+/// Checks that every element of `values` is finite.
+pub fn all_finite(name: &'static str, values: &[f64]) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(Error::NonFinite {
+            name,
+            index,
+            value: values[index],
+        }),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,23 @@
+//! # railcore
+//!
+//! The numerical core of railwind, a simulator of rail vehicles running over bridges in
+//! turbulent crosswind. Pure Rust: no Python types here; the `railwind-py` crate translates.
+//!
+//! Data flow of one run (see `docs/` and the physics specification):
+//!
+//! 1. [`wind`]: ground spectra and coherence ([`wind::spectra`], [`wind::coherence`]), the
+//!    spectra and cross-spectra relative to the running vehicle ([`wind::moving`]), and the
+//!    spectral-representation synthesis of load processes and multi-point fields
+//!    ([`wind::synthesis`]).
+//! 2. Contact, vehicle, bridge and the implicit integrator follow in later modules.
+//!
+//! Conventions: SI units; frequencies in Hz; one-sided PSDs with `sigma^2 = ∫ S(n) dn`;
+//! every random quantity comes from a named, seeded stream ([`rng`]) so that results do not
+//! depend on the number of threads.
+
+pub mod error;
+pub mod linalg;
+pub mod rng;
+pub mod wind;
+
+pub use error::{Error, Result};

@@ -1,0 +1,14 @@
+"""The exceptions railwind raises. Every message names the offending argument or field and
+its value; each class also derives from the built-in exception a caller would expect."""
+
+
+class RailwindError(Exception):
+    """Base class of every railwind error."""
+
+
+class ConfigError(RailwindError, ValueError):
+    """An input outside its valid range, of the wrong shape, or with an unknown name."""
+
+
+class SolverError(RailwindError, RuntimeError):
+    """A time integration or equilibrium solve that failed; carries time and state."""

@@ -1,0 +1,110 @@
+"""Buffeting-force spectra of the running car: side force, lift and rolling moment
+(physics §7.1, §7.4, eqs 18–20), with or without the spanwise correlation functions.
+
+Quasi-steady loads under the cosine rule: the normal-flow coefficients of the car on the
+bridge act on the mean cross-wind ``U``; ``u`` changes the normal-flow speed and ``w`` the angle
+of attack. Forces in N, moment in N·m, spectra one-sided in Hz (N²/Hz, N²m²/Hz).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from pydantic import BaseModel, ConfigDict, Field
+
+from railwind._checks import choice, finite_array, positive
+from railwind.wind.scf import scf as spanwise_correlation
+from railwind.wind.spectra import DEFAULT_DECAY, running_spectrum
+
+AXES = ("wind", "body")
+
+
+class CarAerodynamics(BaseModel):
+    """Geometry and three-component coefficients of one car on the bridge.
+
+    Every default is a placeholder of the physics specification (the paper's Table 4 is lost):
+    order-of-magnitude values to be replaced by measured ones.
+    """
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    length: float = Field(25.0, gt=0, description="car length L for the SCF and area, m [default, assumed; §11]")
+    height: float = Field(3.89, gt=0, description="reference height H, m [literature, unchecked; §11]")
+    air_density: float = Field(1.225, gt=0, description="air density ρ, kg/m³ [default, assumed]")
+    side: float = Field(1.0, description="side-force coefficient C_y, normal flow [default, assumed; §10.3]")
+    lift: float = Field(0.5, description="lift coefficient C_L (+ up) [default, assumed; §10.3]")
+    roll: float = Field(0.4, description="rolling-moment coefficient C_M [default, assumed; §10.3]")
+    side_slope: float = Field(0.0, description="dC_y/dα, 1/rad [default, assumed]")
+    lift_slope: float = Field(0.0, description="dC_L/dα, 1/rad [default, assumed]")
+    roll_slope: float = Field(0.0, description="dC_M/dα, 1/rad [default, assumed]")
+
+    @property
+    def area(self) -> float:
+        """Projected side area A = H·L, m²."""
+        return self.height * self.length
+
+
+def buffeting_gains(car: CarAerodynamics, U: float, axes: str = "wind") -> dict[str, tuple[float, float]]:
+    """Gains ``(g_u, g_w)`` with ``F_b = g_u ũ + g_w w̃`` for side, lift, roll (physics §7.4).
+
+    Wind axes keep the cross terms ``C_y' − C_L`` and ``C_L' + C_y``; body-axis coefficients
+    drop them.
+    """
+    choice("axes", axes, AXES)
+    q = 0.5 * car.air_density * U * car.area
+    cross = axes == "wind"
+    return {
+        "side": (q * 2 * car.side, q * (car.side_slope - (car.lift if cross else 0.0))),
+        "lift": (q * 2 * car.lift, q * (car.lift_slope + (car.side if cross else 0.0))),
+        "roll": (q * car.height * 2 * car.roll, q * car.height * car.roll_slope),
+    }
+
+
+def static_loads(car: CarAerodynamics, U: float) -> dict[str, float]:
+    """Mean side force, lift (N) and rolling moment (N·m) under the cosine rule (physics §7.1)."""
+    q = 0.5 * car.air_density * positive("U", U) ** 2 * car.area
+    return {"side": q * car.side, "lift": q * car.lift, "roll": q * car.height * car.roll}
+
+
+def car_force_spectra(
+    n: ArrayLike,
+    *,
+    U: float,
+    V: float,
+    z: float,
+    car: CarAerodynamics | None = None,
+    scf: bool = True,
+    form: str = "exact",
+    axes: str = "wind",
+    admittance: ArrayLike | None = None,
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    C_w: float | None = None,
+) -> dict[str, NDArray[np.float64]]:
+    """Spectra of the buffeting side force, lift and rolling moment of the car (eqs 18–20).
+
+    ``S_Fy = g_u² S_uM J_u² + g_w² S_wM J_w²`` and likewise for lift and roll, with the gains of
+    :func:`buffeting_gains`. ``scf=False`` sets ``J² = 1`` (one fully correlated load point, the
+    paper's baseline). ``admittance``: optional ``|χ(n)|²`` of the shape of ``n``. Returns a dict
+    with ``"side"`` and ``"lift"`` (N²/Hz) and ``"roll"`` (N²m²/Hz), plus the ingredients
+    ``"S_uM"``, ``"S_wM"``, ``"J_u2"``, ``"J_w2"``.
+    """
+    car = car or CarAerodynamics()
+    n_arr = finite_array("n", n, non_negative=True)
+    U, V, z = positive("U", U), positive("V", V), positive("z", z)
+    decay = {"u": positive("C", C), "w": positive("C_w", C if C_w is None else C_w)}
+    parts = {}
+    for comp in ("u", "w"):
+        flow = dict(U=U, V=V, z=z, terrain=terrain, C=decay[comp])
+        parts[f"S_{comp}M"] = running_spectrum(comp, n_arr, **flow)
+        parts[f"J_{comp}2"] = (
+            spanwise_correlation(comp, n_arr, L=car.length, form=form, **flow)
+            if scf
+            else np.ones_like(n_arr)
+        )
+    chi2 = np.ones_like(n_arr) if admittance is None else finite_array("admittance", admittance)
+    gains = buffeting_gains(car, U, axes)
+    su = parts["S_uM"] * parts["J_u2"]
+    sw = parts["S_wM"] * parts["J_w2"]
+    spectra = {name: chi2 * (gu**2 * su + gw**2 * sw) for name, (gu, gw) in gains.items()}
+    return spectra | parts

@@ -1,0 +1,100 @@
+"""Spanwise correlation functions of the aerodynamic forces on one car (physics §7.3, eqs 16–17).
+
+``J²(n) = (1/L²) ∫∫ Coh_M(n, |x1 − x2|) dx1 dx2 = (2/L²) ∫_0^L (L − Δ) Coh_M(n, Δ) dΔ``
+
+is the factor by which the partial correlation of the wind along a car of length ``L`` lowers
+the spectrum of the total force below that of a fully correlated load. It is evaluated by
+Gauss–Legendre quadrature over Δ for the exact coherence, and in closed form for the
+exponential and polynomial forms.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from railwind._checks import choice, finite_array, positive
+from railwind.wind.coherence import (
+    DEFAULT_CAR_LENGTH,
+    FORMS,
+    exact_coherence,
+    fit_alpha0,
+    fit_polynomial,
+)
+from railwind.wind.spectra import DEFAULT_DECAY
+
+SCF_FORMS = (*FORMS, "ground")
+
+
+def scf_exponential(A: ArrayLike) -> NDArray[np.float64]:
+    """Closed form for ``Coh = exp(−aΔ)``: ``J² = 2(A − 1 + e^{−A})/A²`` with ``A = aL`` (§7.3)."""
+    A = np.asarray(A, dtype=np.float64)
+    small = A < 1e-4
+    safe = np.where(small, 1.0, A)
+    series = 1.0 - A / 3.0 + A**2 / 12.0
+    return np.where(small, series, 2.0 * (safe - 1.0 + np.exp(-safe)) / safe**2)
+
+
+def scf_polynomial(coefficients: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
+    """Closed form for ``Coh = Σ a_k x^k``: ``J² = Σ a_k y^k · 2/((k+1)(k+2))``, ``y = nL/U``."""
+    a = np.asarray(coefficients, dtype=np.float64)
+    k = np.arange(a.size)
+    weights = a * 2.0 / ((k + 1) * (k + 2))
+    return np.clip(np.polynomial.polynomial.polyval(np.asarray(y, dtype=np.float64), weights), 0.0, 1.0)
+
+
+def triangle_quadrature(L: float, nodes: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Nodes Δ and weights w with ``Σ w f(Δ) ≈ (2/L²) ∫_0^L (L − Δ) f(Δ) dΔ`` (Gauss–Legendre)."""
+    t, w = np.polynomial.legendre.leggauss(nodes)
+    delta = 0.5 * L * (t + 1.0)
+    return delta, w * 0.5 * L * 2.0 * (L - delta) / L**2
+
+
+def scf(
+    component: str,
+    n: ArrayLike,
+    *,
+    U: float,
+    V: float,
+    z: float,
+    L: float = DEFAULT_CAR_LENGTH,
+    form: str = "exact",
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    dx_ref: float | None = None,
+    alpha0: float | None = None,
+    x_max: float | None = None,
+    nodes: int | None = None,
+    model: str | None = None,
+) -> NDArray[np.float64]:
+    """SCF ``J_u²(n)`` or ``J_w²(n)`` of a car of length ``L`` (m), dimensionless, shape of ``n``.
+
+    ``form``: ``"exact"`` (default; quadrature of the magnitude coherence), ``"exact_cospectrum"``
+    (with the convective phase), ``"exponential"`` and ``"polynomial"`` (closed forms of the fitted
+    coherences, see :func:`railwind.wind.running_coherence`), or ``"ground"`` (the fixed-point
+    Davenport coherence, for comparison). ``nodes``: Gauss–Legendre points over Δ.
+    """
+    choice("form", form, SCF_FORMS)
+    U, V, z, L, C = (positive(k, v) for k, v in (("U", U), ("V", V), ("z", z), ("L", L), ("C", C)))
+    n_arr = finite_array("n", n, non_negative=True)
+    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
+    if form == "ground":
+        return scf_exponential(C * n_arr * L / U)
+    if form == "exponential":
+        a0 = alpha0 if alpha0 is not None else fit_alpha0(component, dx_ref=dx_ref or L / 2, **flow)
+        return scf_exponential(positive("alpha0", a0) * n_arr * L / U)
+    if form == "polynomial":
+        y = n_arr * L / U
+        top = x_max if x_max is not None else float(np.max(y, initial=0.0))
+        poly = fit_polynomial(component, x_max=positive("x_max", top), dx_ref=dx_ref or L / 3, **flow)
+        if np.any(y > poly.x_max * (1 + 1e-9)):
+            poly(y)  # raises, naming the range
+        return scf_polynomial(poly.coefficients, y)
+    cospectrum = form == "exact_cospectrum"
+    # The co-spectrum oscillates as cos(2πnΔ/V): keep several nodes per period.
+    wiggles = float(np.max(n_arr, initial=0.0)) * L / V if cospectrum else 0.0
+    count = nodes or max(48, int(12 * wiggles) + 1)
+    delta, weights = triangle_quadrature(L, count)
+    flat = n_arr.ravel()
+    coh = exact_coherence(component, flat, delta, cospectrum=cospectrum, **flow)
+    return (coh @ weights).reshape(n_arr.shape)
