@@ -34,7 +34,7 @@ def choice(name: str, value: str, allowed: Iterable[str]) -> str:
 def finite_array(name: str, values: ArrayLike, *, non_negative: bool = False) -> NDArray[np.float64]:
     """``values`` as a contiguous float64 array, if every element is finite (and >= 0)."""
     try:
-        arr = np.ascontiguousarray(values, dtype=np.float64)
+        arr = np.asarray(values, dtype=np.float64, order="C")
     except (TypeError, ValueError):
         raise ConfigError(f"{name} must be an array of numbers, got {values!r}") from None
     bad = ~np.isfinite(arr) | ((arr < 0.0) if non_negative else False)
