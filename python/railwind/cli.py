@@ -1,0 +1,95 @@
+"""The ``railwind`` command line. Each subcommand parses its options, calls the Python API and
+prints or writes what it returns; no physics here.
+
+    railwind wind [--U 25 --V 60 --z 20 --L 25] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from railwind.errors import RailwindError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, help="Rail vehicles on bridges in turbulent crosswind.")
+console = Console()
+
+
+@app.callback()
+def _root() -> None:
+    """railwind: wind fields, wheel-rail contact and vehicle-bridge dynamics."""
+
+
+def _writable(out: Path) -> Path:
+    """Creates ``out`` and checks it can be written, before any computation."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".railwind-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as error:
+        raise typer.BadParameter(f"cannot write to {out}: {error.strerror}", param_hint="--out") from None
+    return out
+
+
+@app.command()
+def wind(
+    U: Annotated[float, typer.Option("--U", help="mean wind speed at z, m/s")] = 25.0,
+    V: Annotated[float, typer.Option("--V", help="vehicle speed, m/s")] = 60.0,
+    z: Annotated[float, typer.Option("--z", help="height of the car-body centre above ground, m")] = 20.0,
+    L: Annotated[float, typer.Option("--L", help="car length for the SCFs, m")] = 25.0,
+    terrain: Annotated[str, typer.Option(help="terrain category A-D (JTG/T 3360-01-2018)")] = "B",
+    C: Annotated[float, typer.Option("--C", help="Davenport decay constant of u and w")] = 7.0,
+    out: Annotated[Path, typer.Option(help="output folder")] = Path("railwind-out/wind"),
+) -> None:
+    """Wind analysis of one case: running-vehicle spectra, coherence, SCFs and force spectra.
+
+    Prints a table, writes ``wind.csv``, ``summary.json`` and the figures ``scf.png`` (like the
+    paper's Fig. 6), ``spectra.png`` and ``coherence.png``.
+    """
+    from railwind import plotting
+    from railwind.wind.report import TABLE_FREQUENCIES, WindCase, analyse
+
+    out = _writable(out)
+    try:
+        case = WindCase(U=U, V=V, z=z, L=L, terrain=terrain, C=C)
+        report = analyse(case)
+        table = analyse(case, np.array(TABLE_FREQUENCIES))
+    except RailwindError as error:
+        console.print(f"[red]error:[/red] {error}")
+        raise typer.Exit(2) from None
+    _print_wind_table(table)
+    report.write_csv(out / "wind.csv")
+    summary = {"case": case.__dict__, **report.scalars}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    for name, draw in (("scf", plotting.scf_figure), ("spectra", plotting.spectra_figure),
+                       ("coherence", plotting.coherence_figure)):
+        draw(report, out / f"{name}.png")
+    console.print(f"wrote wind.csv, summary.json, scf.png, spectra.png, coherence.png to {out}")
+
+
+def _print_wind_table(report) -> None:
+    c, case = report.columns, report.case
+    s = report.scalars
+    title = (f"U = {case.U:g} m/s at z = {case.z:g} m, terrain {case.terrain}, V = {case.V:g} m/s "
+             f"(Vr = {s['V_r']:.3g}), L = {case.L:g} m, u* = {s['u_star']:.3f} m/s")
+    table = Table(title=title)
+    columns = [("n", "n Hz"), ("S_u", "S_u"), ("S_uM", "S_uM"), ("S_w", "S_w"), ("S_wM", "S_wM"),
+               ("J_u2", "J_u²"), ("J_w2", "J_w²"), ("J_u2_ground", "J² ground")]
+    for _, label in columns:
+        table.add_column(label, justify="right")
+    for i in range(c["n"].size):
+        table.add_row(*(f"{c[key][i]:.4g}" for key, _ in columns))
+    console.print(table)
+    console.print(f"α0: u {s['alpha0_u']:.3f}, w {s['alpha0_w']:.3f}; spectra in m²/s³")
+
+
+def main() -> None:
+    """Entry point of the ``railwind`` script."""
+    app()

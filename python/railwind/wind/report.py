@@ -1,0 +1,101 @@
+"""The wind analysis of one case, as the CLI's ``railwind wind`` reports it: spectra, coherence
+and SCFs on a frequency grid, buffeting-force spectra with and without SCFs, and a CSV file.
+Computes with :mod:`railwind.wind`; plotting lives in :mod:`railwind.plotting`."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from railwind.wind.coherence import fit_alpha0, fit_polynomial, running_coherence
+from railwind.wind.forces import CarAerodynamics, car_force_spectra
+from railwind.wind.scf import scf
+from railwind.wind.spectra import DEFAULT_DECAY, friction_velocity, ground_spectrum
+
+#: Frequencies of the printed table, Hz (those of the specification's reference tables).
+TABLE_FREQUENCIES = (0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0)
+
+
+@dataclass(frozen=True)
+class WindCase:
+    """One wind case: mean wind ``U`` at height ``z``, vehicle speed ``V``, car length ``L``."""
+
+    U: float = 25.0
+    V: float = 60.0
+    z: float = 20.0
+    L: float = 25.0
+    terrain: str = "B"
+    C: float = DEFAULT_DECAY
+
+    @property
+    def flow(self) -> dict:
+        return {"U": self.U, "V": self.V, "z": self.z, "terrain": self.terrain, "C": self.C}
+
+
+@dataclass
+class WindReport:
+    """Columns of the analysis on the grid ``n`` (Hz), keyed by name, and their units."""
+
+    case: WindCase
+    columns: dict[str, NDArray[np.float64]] = field(default_factory=dict)
+    units: dict[str, str] = field(default_factory=dict)
+    scalars: dict[str, float] = field(default_factory=dict)
+
+    def add(self, name: str, values: NDArray[np.float64], unit: str) -> None:
+        self.columns[name] = np.asarray(values, dtype=np.float64)
+        self.units[name] = unit
+
+    def write_csv(self, path: Path) -> Path:
+        """Writes every column, one row per frequency; the header carries the units."""
+        names = list(self.columns)
+        with path.open("w", newline="") as handle:
+            writer = csv.writer(handle)
+            writer.writerow([f"{name} [{self.units[name]}]" for name in names])
+            writer.writerows(np.column_stack([self.columns[k] for k in names]).tolist())
+        return path
+
+
+def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
+    """Computes the spectra, coherences, SCFs and force spectra of ``case`` on ``n`` (Hz)."""
+    n = np.geomspace(0.005, 30.0, 160) if n is None else np.asarray(n, dtype=np.float64)
+    report = WindReport(case)
+    report.add("n", n, "Hz")
+    ground = {"U": case.U, "z": case.z, "terrain": case.terrain}
+    for comp in ("u", "w"):
+        report.add(f"S_{comp}", ground_spectrum(comp, n, **ground), "m2/s3")
+    car = CarAerodynamics(length=case.L)
+    with_scf = car_force_spectra(n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C)
+    without = car_force_spectra(n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C, scf=False)
+    for comp in ("u", "w"):
+        report.add(f"S_{comp}M", with_scf[f"S_{comp}M"], "m2/s3")
+    for comp in ("u", "w"):
+        report.add(f"J_{comp}2", with_scf[f"J_{comp}2"], "1")
+        report.add(f"J_{comp}2_polynomial", scf(comp, n, L=case.L, form="polynomial", **case.flow), "1")
+        report.add(f"J_{comp}2_ground", scf(comp, n, L=case.L, form="ground", **case.flow), "1")
+    for name, unit in (("side", "N2/Hz"), ("lift", "N2/Hz"), ("roll", "N2m2/Hz")):
+        report.add(f"S_{name}_scf", with_scf[name], unit)
+        report.add(f"S_{name}_no_scf", without[name], unit)
+    report.scalars["u_star"] = friction_velocity(case.U, case.z, terrain=case.terrain)
+    report.scalars["V_r"] = case.V / case.U
+    for comp in ("u", "w"):
+        report.scalars[f"alpha0_{comp}"] = fit_alpha0(comp, dx_ref=case.L / 2, **case.flow)
+        poly = fit_polynomial(comp, x_max=float(n.max()) * case.L / case.U, dx_ref=case.L / 3, **case.flow)
+        report.scalars[f"polynomial_max_error_{comp}"] = poly.max_error
+    return report
+
+
+def coherence_curves(case: WindCase, x: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
+    """``Coh_uM`` and ``Coh_wM`` in every form against ``x = nΔ/U`` at Δ = L/3, with the ground's."""
+    dx = case.L / 3.0
+    n = x * case.U / dx
+    curves = {"ground": np.exp(-case.C * x)}
+    for comp in ("u", "w"):
+        for form in ("exact", "exponential", "polynomial"):
+            curves[f"{comp}_{form}"] = running_coherence(
+                comp, n, dx, form=form, L=case.L, x_max=float(x.max()), **case.flow
+            )
+    return curves
