@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import railwind.wind as w
+
 from conftest import BASE
 
 DX = 25.0 / 3.0

@@ -5,6 +5,7 @@ import pytest
 from scipy import integrate
 
 import railwind.wind as w
+
 from conftest import BASE
 
 
@@ -48,13 +49,19 @@ def test_running_spectra_match_the_reference_table():
     n = np.array([0.01, 0.1, 0.5, 1, 2, 5, 10])
     # physics §5 [computed], base case
     np.testing.assert_allclose(
-        w.running_spectrum("u", n, **BASE), [147.2, 27.97, 4.514, 1.795, 0.6730, 0.1724, 0.05939], rtol=5e-3
+        w.running_spectrum("u", n, **BASE),
+        [147.2, 27.97, 4.514, 1.795, 0.6730, 0.1724, 0.05939],
+        rtol=5e-3,
     )
     np.testing.assert_allclose(
-        w.running_spectrum("w", n, **BASE), [10.20, 4.347, 1.478, 0.7701, 0.3548, 0.1070, 0.03873], rtol=5e-3
+        w.running_spectrum("w", n, **BASE),
+        [10.20, 4.347, 1.478, 0.7701, 0.3548, 0.1070, 0.03873],
+        rtol=5e-3,
     )
     np.testing.assert_allclose(
-        w.ground_spectrum("u", n, U=25.0, z=20.0), [254.4, 30.49, 2.788, 0.9143, 0.2939, 0.06462, 0.02044], rtol=2e-3
+        w.ground_spectrum("u", n, U=25.0, z=20.0),
+        [254.4, 30.49, 2.788, 0.9143, 0.2939, 0.06462, 0.02044],
+        rtol=2e-3,
     )
 
 

@@ -27,11 +27,15 @@ def choice(name: str, value: str, allowed: Iterable[str]) -> str:
     """``value`` if it is one of ``allowed``."""
     allowed = tuple(allowed)
     if value not in allowed:
-        raise ConfigError(f"unknown {name} {value!r}; expected one of {', '.join(map(repr, allowed))}")
+        raise ConfigError(
+            f"unknown {name} {value!r}; expected one of {', '.join(map(repr, allowed))}"
+        )
     return value
 
 
-def finite_array(name: str, values: ArrayLike, *, non_negative: bool = False) -> NDArray[np.float64]:
+def finite_array(
+    name: str, values: ArrayLike, *, non_negative: bool = False
+) -> NDArray[np.float64]:
     """``values`` as a contiguous float64 array, if every element is finite (and >= 0)."""
     try:
         arr = np.asarray(values, dtype=np.float64, order="C")
@@ -41,7 +45,9 @@ def finite_array(name: str, values: ArrayLike, *, non_negative: bool = False) ->
     if bad.any():
         index = tuple(int(i) for i in np.argwhere(bad)[0])
         what = "finite and >= 0" if non_negative else "finite"
-        raise ConfigError(f"{name} must be {what}; {name}[{', '.join(map(str, index))}] = {arr[index]!r}")
+        raise ConfigError(
+            f"{name} must be {what}; {name}[{', '.join(map(str, index))}] = {arr[index]!r}"
+        )
     return arr
 
 

@@ -17,7 +17,11 @@ from rich.table import Table
 
 from railwind.errors import RailwindError
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, help="Rail vehicles on bridges in turbulent crosswind.")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="Rail vehicles on bridges in turbulent crosswind.",
+)
 console = Console()
 
 
@@ -34,7 +38,9 @@ def _writable(out: Path) -> Path:
         probe.write_text("")
         probe.unlink()
     except OSError as error:
-        raise typer.BadParameter(f"cannot write to {out}: {error.strerror}", param_hint="--out") from None
+        raise typer.BadParameter(
+            f"cannot write to {out}: {error.strerror}", param_hint="--out"
+        ) from None
     return out
 
 
@@ -42,7 +48,9 @@ def _writable(out: Path) -> Path:
 def wind(
     U: Annotated[float, typer.Option("--U", help="mean wind speed at z, m/s")] = 25.0,
     V: Annotated[float, typer.Option("--V", help="vehicle speed, m/s")] = 60.0,
-    z: Annotated[float, typer.Option("--z", help="height of the car-body centre above ground, m")] = 20.0,
+    z: Annotated[
+        float, typer.Option("--z", help="height of the car-body centre above ground, m")
+    ] = 20.0,
     L: Annotated[float, typer.Option("--L", help="car length for the SCFs, m")] = 25.0,
     terrain: Annotated[str, typer.Option(help="terrain category A-D (JTG/T 3360-01-2018)")] = "B",
     C: Annotated[float, typer.Option("--C", help="Davenport decay constant of u and w")] = 7.0,
@@ -68,8 +76,11 @@ def wind(
     report.write_csv(out / "wind.csv")
     summary = {"case": case.__dict__, **report.scalars}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    for name, draw in (("scf", plotting.scf_figure), ("spectra", plotting.spectra_figure),
-                       ("coherence", plotting.coherence_figure)):
+    for name, draw in (
+        ("scf", plotting.scf_figure),
+        ("spectra", plotting.spectra_figure),
+        ("coherence", plotting.coherence_figure),
+    ):
         draw(report, out / f"{name}.png")
     console.print(f"wrote wind.csv, summary.json, scf.png, spectra.png, coherence.png to {out}")
 
@@ -77,11 +88,21 @@ def wind(
 def _print_wind_table(report) -> None:
     c, case = report.columns, report.case
     s = report.scalars
-    title = (f"U = {case.U:g} m/s at z = {case.z:g} m, terrain {case.terrain}, V = {case.V:g} m/s "
-             f"(Vr = {s['V_r']:.3g}), L = {case.L:g} m, u* = {s['u_star']:.3f} m/s")
+    title = (
+        f"U = {case.U:g} m/s at z = {case.z:g} m, terrain {case.terrain}, V = {case.V:g} m/s "
+        f"(Vr = {s['V_r']:.3g}), L = {case.L:g} m, u* = {s['u_star']:.3f} m/s"
+    )
     table = Table(title=title)
-    columns = [("n", "n Hz"), ("S_u", "S_u"), ("S_uM", "S_uM"), ("S_w", "S_w"), ("S_wM", "S_wM"),
-               ("J_u2", "J_u²"), ("J_w2", "J_w²"), ("J_u2_ground", "J² ground")]
+    columns = [
+        ("n", "n Hz"),
+        ("S_u", "S_u"),
+        ("S_uM", "S_uM"),
+        ("S_w", "S_w"),
+        ("S_wM", "S_wM"),
+        ("J_u2", "J_u²"),
+        ("J_w2", "J_w²"),
+        ("J_u2_ground", "J² ground"),
+    ]
     for _, label in columns:
         table.add_column(label, justify="right")
     for i in range(c["n"].size):

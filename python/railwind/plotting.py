@@ -8,10 +8,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from railwind.wind.report import WindReport, coherence_curves  # noqa: E402
+from railwind.wind.report import WindReport, coherence_curves
 
 
 def _save(fig, path: Path) -> Path:
@@ -31,8 +31,12 @@ def scf_figure(report: WindReport, path: Path) -> Path:
     ax.semilogx(c["n"], c["J_w2_polynomial"], "C1--", label=r"$J_w^2$ polynomial")
     ax.semilogx(c["n"], c["J_u2_ground"], "k:", label="fixed-point Davenport")
     case = report.case
-    ax.set(xlabel="frequency n (Hz)", ylabel="SCF", ylim=(0, 1.05),
-           title=f"SCFs, U = {case.U:g} m/s, V = {case.V:g} m/s, L = {case.L:g} m")
+    ax.set(
+        xlabel="frequency n (Hz)",
+        ylabel="SCF",
+        ylim=(0, 1.05),
+        title=f"SCFs, U = {case.U:g} m/s, V = {case.V:g} m/s, L = {case.L:g} m",
+    )
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     return _save(fig, path)
@@ -66,8 +70,12 @@ def coherence_figure(report: WindReport, path: Path) -> Path:
         ax.plot(x, curves[f"{comp}_polynomial"], colour + "--", label="8th-order polynomial")
         ax.plot(x, curves[f"{comp}_exponential"], colour + ":", label=r"exp($-\alpha_0 x$)")
     ax.plot(x, curves["ground"], "k-", lw=0.8, label="ground Davenport")
-    ax.set(xlabel=r"$x = n\Delta/U$", ylabel="coherence", ylim=(0, 1.02),
-           title=f"running-vehicle coherence, Δ = L/3 = {report.case.L / 3:.2f} m")
+    ax.set(
+        xlabel=r"$x = n\Delta/U$",
+        ylabel="coherence",
+        ylim=(0, 1.02),
+        title=f"running-vehicle coherence, Δ = L/3 = {report.case.L / 3:.2f} m",
+    )
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, path)

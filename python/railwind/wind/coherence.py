@@ -70,9 +70,9 @@ def fit_alpha0(
     positive("dx_ref", dx_ref)
     x = np.linspace(*x_range, points)
     n = x * U / dx_ref
-    coh = exact_coherence(
-        component, n, [dx_ref], U=U, V=V, z=z, terrain=terrain, C=C, model=model
-    )[:, 0]
+    coh = exact_coherence(component, n, [dx_ref], U=U, V=V, z=z, terrain=terrain, C=C, model=model)[
+        :, 0
+    ]
     log_coh = np.log(np.clip(coh, 1e-300, None))
     return float(-(x @ log_coh) / (x @ x))
 
@@ -166,7 +166,9 @@ def running_coherence(
     try:
         n_b, dx_b = np.broadcast_arrays(n_arr, dx_arr)
     except ValueError:
-        raise ConfigError(f"n and dx cannot be broadcast: shapes {n_arr.shape} and {dx_arr.shape}") from None
+        raise ConfigError(
+            f"n and dx cannot be broadcast: shapes {n_arr.shape} and {dx_arr.shape}"
+        ) from None
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     if form in ("exact", "exact_cospectrum"):
         n_u, n_i = np.unique(n_b, return_inverse=True)
@@ -177,6 +179,10 @@ def running_coherence(
     if form == "exponential":
         a0 = alpha0 if alpha0 is not None else fit_alpha0(component, dx_ref=dx_ref or L / 2, **flow)
         return np.exp(-positive("alpha0", a0) * x)
-    top = x_max if x_max is not None else float(np.max(n_b, initial=0.0)) * max(L, float(np.max(dx_b, initial=0.0))) / U
+    top = (
+        x_max
+        if x_max is not None
+        else float(np.max(n_b, initial=0.0)) * max(L, float(np.max(dx_b, initial=0.0))) / U
+    )
     poly = fit_polynomial(component, x_max=positive("x_max", top), dx_ref=dx_ref or L / 3, **flow)
     return poly(x)

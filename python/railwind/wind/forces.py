@@ -28,10 +28,16 @@ class CarAerodynamics(BaseModel):
 
     model_config = ConfigDict(frozen=True, extra="forbid")
 
-    length: float = Field(25.0, gt=0, description="car length L for the SCF and area, m [default, assumed; §11]")
-    height: float = Field(3.89, gt=0, description="reference height H, m [literature, unchecked; §11]")
+    length: float = Field(
+        25.0, gt=0, description="car length L for the SCF and area, m [default, assumed; §11]"
+    )
+    height: float = Field(
+        3.89, gt=0, description="reference height H, m [literature, unchecked; §11]"
+    )
     air_density: float = Field(1.225, gt=0, description="air density ρ, kg/m³ [default, assumed]")
-    side: float = Field(1.0, description="side-force coefficient C_y, normal flow [default, assumed; §10.3]")
+    side: float = Field(
+        1.0, description="side-force coefficient C_y, normal flow [default, assumed; §10.3]"
+    )
     lift: float = Field(0.5, description="lift coefficient C_L (+ up) [default, assumed; §10.3]")
     roll: float = Field(0.4, description="rolling-moment coefficient C_M [default, assumed; §10.3]")
     side_slope: float = Field(0.0, description="dC_y/dα, 1/rad [default, assumed]")
@@ -44,7 +50,9 @@ class CarAerodynamics(BaseModel):
         return self.height * self.length
 
 
-def buffeting_gains(car: CarAerodynamics, U: float, axes: str = "wind") -> dict[str, tuple[float, float]]:
+def buffeting_gains(
+    car: CarAerodynamics, U: float, axes: str = "wind"
+) -> dict[str, tuple[float, float]]:
     """Gains ``(g_u, g_w)`` with ``F_b = g_u ũ + g_w w̃`` for side, lift, roll (physics §7.4).
 
     Wind axes keep the cross terms ``C_y' − C_L`` and ``C_L' + C_y``; body-axis coefficients

@@ -68,13 +68,19 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
     for comp in ("u", "w"):
         report.add(f"S_{comp}", ground_spectrum(comp, n, **ground), "m2/s3")
     car = CarAerodynamics(length=case.L)
-    with_scf = car_force_spectra(n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C)
-    without = car_force_spectra(n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C, scf=False)
+    with_scf = car_force_spectra(
+        n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C
+    )
+    without = car_force_spectra(
+        n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C, scf=False
+    )
     for comp in ("u", "w"):
         report.add(f"S_{comp}M", with_scf[f"S_{comp}M"], "m2/s3")
     for comp in ("u", "w"):
         report.add(f"J_{comp}2", with_scf[f"J_{comp}2"], "1")
-        report.add(f"J_{comp}2_polynomial", scf(comp, n, L=case.L, form="polynomial", **case.flow), "1")
+        report.add(
+            f"J_{comp}2_polynomial", scf(comp, n, L=case.L, form="polynomial", **case.flow), "1"
+        )
         report.add(f"J_{comp}2_ground", scf(comp, n, L=case.L, form="ground", **case.flow), "1")
     for name, unit in (("side", "N2/Hz"), ("lift", "N2/Hz"), ("roll", "N2m2/Hz")):
         report.add(f"S_{name}_scf", with_scf[name], unit)
@@ -83,13 +89,15 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
     report.scalars["V_r"] = case.V / case.U
     for comp in ("u", "w"):
         report.scalars[f"alpha0_{comp}"] = fit_alpha0(comp, dx_ref=case.L / 2, **case.flow)
-        poly = fit_polynomial(comp, x_max=float(n.max()) * case.L / case.U, dx_ref=case.L / 3, **case.flow)
+        poly = fit_polynomial(
+            comp, x_max=float(n.max()) * case.L / case.U, dx_ref=case.L / 3, **case.flow
+        )
         report.scalars[f"polynomial_max_error_{comp}"] = poly.max_error
     return report
 
 
 def coherence_curves(case: WindCase, x: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
-    """``Coh_uM`` and ``Coh_wM`` in every form against ``x = nΔ/U`` at Δ = L/3, with the ground's."""
+    """Every form of ``Coh_uM``, ``Coh_wM`` and the ground coherence against x = nΔ/U, Δ = L/3."""
     dx = case.L / 3.0
     n = x * case.U / dx
     curves = {"ground": np.exp(-case.C * x)}

@@ -40,7 +40,9 @@ def scf_polynomial(coefficients: ArrayLike, y: ArrayLike) -> NDArray[np.float64]
     a = np.asarray(coefficients, dtype=np.float64)
     k = np.arange(a.size)
     weights = a * 2.0 / ((k + 1) * (k + 2))
-    return np.clip(np.polynomial.polynomial.polyval(np.asarray(y, dtype=np.float64), weights), 0.0, 1.0)
+    return np.clip(
+        np.polynomial.polynomial.polyval(np.asarray(y, dtype=np.float64), weights), 0.0, 1.0
+    )
 
 
 def triangle_quadrature(L: float, nodes: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -86,7 +88,9 @@ def scf(
     if form == "polynomial":
         y = n_arr * L / U
         top = x_max if x_max is not None else float(np.max(y, initial=0.0))
-        poly = fit_polynomial(component, x_max=positive("x_max", top), dx_ref=dx_ref or L / 3, **flow)
+        poly = fit_polynomial(
+            component, x_max=positive("x_max", top), dx_ref=dx_ref or L / 3, **flow
+        )
         if np.any(y > poly.x_max * (1 + 1e-9)):
             poly(y)  # raises, naming the range
         return scf_polynomial(poly.coefficients, y)
