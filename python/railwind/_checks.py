@@ -46,7 +46,7 @@ def finite_array(
         index = tuple(int(i) for i in np.argwhere(bad)[0])
         what = "finite and >= 0" if non_negative else "finite"
         raise ConfigError(
-            f"{name} must be {what}; {name}[{', '.join(map(str, index))}] = {arr[index]!r}"
+            f"{name} must be {what}; {name}[{', '.join(map(str, index))}] = {float(arr[index])!r}"
         )
     return arr
 
