@@ -4,18 +4,36 @@
 //! interpreter, calls one railcore function and converts the result or the error. No physics
 //! lives here; the typed, documented API is the Python package `railwind`.
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use num_complex::Complex64;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+use railcore::rng::Stream;
 use railcore::wind::Component;
 use railcore::wind::moving::{MovingFrame, Quadrature};
 use railcore::wind::spectra::{GroundSpectrum, SpectrumModel};
+use railcore::wind::synthesis::{
+    FieldCoherence, FieldOptions, Hold, Sampling, TabulatedPsd, synthesize_field as field,
+};
 
 /// railcore's errors become `ValueError`s whose message names the argument and its value.
 fn to_py(error: railcore::Error) -> PyErr {
     PyValueError::new_err(error.to_string())
+}
+
+/// A name from Python mapped through a table, or a `ValueError` listing the choices.
+fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
+    table
+        .iter()
+        .find(|(key, _)| *key == name)
+        .map(|(_, value)| *value)
+        .ok_or_else(|| {
+            let names: Vec<&str> = table.iter().map(|(key, _)| *key).collect();
+            PyValueError::new_err(format!(
+                "unknown {kind} {name:?}; expected one of {names:?}"
+            ))
+        })
 }
 
 fn ground(
@@ -102,7 +120,11 @@ mod _railcore {
         threads: usize,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let spectrum = ground(component, model, u_mean, z, z0)?;
-        let quadrature = Quadrature { n_low, n_high, cells };
+        let quadrature = Quadrature {
+            n_low,
+            n_high,
+            cells,
+        };
         let n = n.as_slice()?;
         let out = py
             .detach(|| MovingFrame::new(&spectrum, decay, speed, quadrature)?.spectra(n, threads))
@@ -132,16 +154,160 @@ mod _railcore {
         threads: usize,
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<Complex64>>)> {
         let spectrum = ground(component, model, u_mean, z, z0)?;
-        let quadrature = Quadrature { n_low, n_high, cells };
+        let quadrature = Quadrature {
+            n_low,
+            n_high,
+            cells,
+        };
         let (n, dx) = (n.as_slice()?, dx.as_slice()?);
         let (auto, cross) = py
             .detach(|| {
                 let frame = MovingFrame::new(&spectrum, decay, speed, quadrature)?;
-                Ok((frame.spectra(n, threads)?, frame.cross_spectra(n, dx, threads)?))
+                Ok((
+                    frame.spectra(n, threads)?,
+                    frame.cross_spectra(n, dx, threads)?,
+                ))
             })
             .map_err(to_py)?;
         let cross = numpy::ndarray::Array2::from_shape_vec((n.len(), dx.len()), cross)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
         Ok((auto.into_pyarray(py), cross.into_pyarray(py)))
+    }
+
+    /// The synthesis grid of `(dt, duration)`: `(n_steps, fft_len, df, n_lines)`.
+    #[pyfunction]
+    fn synthesis_grid(dt: f64, duration: f64) -> PyResult<(usize, usize, f64, usize)> {
+        let s = Sampling::new(dt, duration).map_err(to_py)?;
+        Ok((s.n_steps, s.fft_len(), s.df(), s.n_lines()))
+    }
+
+    /// One process with the tabulated PSD `(n, psd)` on `(dt, duration)`, stream `(seed, unit)`.
+    #[pyfunction]
+    #[pyo3(signature = (n, psd, dt, duration, seed, unit=0))]
+    fn synthesize<'py>(
+        py: Python<'py>,
+        n: PyReadonlyArray1<'py, f64>,
+        psd: PyReadonlyArray1<'py, f64>,
+        dt: f64,
+        duration: f64,
+        seed: u64,
+        unit: u64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (n, psd) = (n.as_slice()?.to_vec(), psd.as_slice()?.to_vec());
+        let out = py
+            .detach(|| {
+                let table = TabulatedPsd::new(n, psd)?;
+                let sampling = Sampling::new(dt, duration)?;
+                railcore::wind::synthesis::synthesize(&table, sampling, Stream::new(seed, unit))
+            })
+            .map_err(to_py)?;
+        Ok(out.into_pyarray(py))
+    }
+
+    /// `samples` at `dt_w` resampled onto `n_out` steps of `h` ("zero_order" or "linear").
+    #[pyfunction]
+    fn hold<'py>(
+        py: Python<'py>,
+        samples: PyReadonlyArray1<'py, f64>,
+        dt_w: f64,
+        h: f64,
+        n_out: usize,
+        mode: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let mode = pick(
+            "hold mode",
+            mode,
+            &[("zero_order", Hold::ZeroOrder), ("linear", Hold::Linear)],
+        )?;
+        let samples = samples.as_slice()?;
+        let out = py
+            .detach(|| railcore::wind::synthesis::hold(samples, dt_w, h, n_out, mode))
+            .map_err(to_py)?;
+        Ok(out.into_pyarray(py))
+    }
+
+    /// A multi-point field at positions `x` (m): PSD table `(n, psd)` with `psd` of shape
+    /// `(1 or P, len(n))`; Davenport `decay` (s/m) or tabulated coherence matrices
+    /// `(nf, P, P)` at `coherence_n`. Returns `(values (P, n_steps), report dict)`.
+    #[pyfunction]
+    #[pyo3(signature = (x, n, psd, dt, duration, seed, decay=None, coherence_n=None, coherence=None, factorization="auto", indexing="single", threads=1, coarse_frequencies=64))]
+    #[allow(clippy::too_many_arguments)]
+    fn synthesize_field<'py>(
+        py: Python<'py>,
+        x: PyReadonlyArray1<'py, f64>,
+        n: PyReadonlyArray1<'py, f64>,
+        psd: PyReadonlyArray2<'py, f64>,
+        dt: f64,
+        duration: f64,
+        seed: u64,
+        decay: Option<f64>,
+        coherence_n: Option<PyReadonlyArray1<'py, f64>>,
+        coherence: Option<numpy::PyReadonlyArray3<'py, f64>>,
+        factorization: &str,
+        indexing: &str,
+        threads: usize,
+        coarse_frequencies: usize,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, pyo3::types::PyDict>)> {
+        use railcore::wind::synthesis::{Factorization, Indexing};
+        let factorization = pick(
+            "factorization",
+            factorization,
+            &[
+                ("auto", Factorization::Auto),
+                ("markov", Factorization::Markov),
+                ("dense", Factorization::Dense),
+            ],
+        )?;
+        let indexing = pick(
+            "indexing",
+            indexing,
+            &[("single", Indexing::Single), ("double", Indexing::Double)],
+        )?;
+        let coherence = match (decay, coherence_n, coherence) {
+            (Some(decay), None, None) => FieldCoherence::Davenport { decay },
+            (None, Some(freqs), Some(matrices)) => FieldCoherence::Tabulated {
+                freqs: freqs.as_slice()?.to_vec(),
+                matrices: matrices.as_slice()?.to_vec(),
+            },
+            _ => {
+                return Err(PyValueError::new_err(
+                    "give either decay or coherence_n and coherence",
+                ));
+            }
+        };
+        let x = x.as_slice()?;
+        let n = n.as_slice()?.to_vec();
+        let rows = psd.as_array().nrows();
+        let psd = psd.as_slice()?;
+        let options = FieldOptions {
+            factorization,
+            indexing,
+            threads,
+            coarse_frequencies,
+        };
+        let result = py
+            .detach(|| {
+                let tables = psd
+                    .chunks(n.len().max(1))
+                    .take(rows)
+                    .map(|row| TabulatedPsd::new(n.clone(), row.to_vec()))
+                    .collect::<railcore::Result<Vec<_>>>()?;
+                let sampling = Sampling::new(dt, duration)?;
+                field(x, &tables, &coherence, sampling, seed, &options)
+            })
+            .map_err(to_py)?;
+        let report = pyo3::types::PyDict::new(py);
+        let r = result.report;
+        report.set_item("method", format!("{:?}", r.method).to_lowercase())?;
+        report.set_item("indexing", format!("{:?}", r.indexing).to_lowercase())?;
+        report.set_item("frequencies_factored", r.frequencies_factored)?;
+        report.set_item("eigen_fallbacks", r.eigen_fallbacks)?;
+        report.set_item("max_clipped", r.max_clipped)?;
+        let values = numpy::ndarray::Array2::from_shape_vec(
+            (result.n_points, result.n_steps),
+            result.values,
+        )
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Ok((values.into_pyarray(py), report))
     }
 }

@@ -24,19 +24,30 @@ from railwind.wind.spectra import (
     running_spectrum,
     terrain_parameters,
 )
+from railwind.wind.synthesis import (
+    SynthesisGrid,
+    car_load_processes,
+    hold,
+    synthesize,
+    synthesize_field,
+    synthesize_points,
+)
 
 __all__ = [
     "CarAerodynamics",
     "PolynomialCoherence",
+    "SynthesisGrid",
     "Terrain",
     "buffeting_gains",
     "car_force_spectra",
+    "car_load_processes",
     "exact_coherence",
     "fit_alpha0",
     "fit_polynomial",
     "friction_velocity",
     "ground_spectrum",
     "ground_variance",
+    "hold",
     "mean_wind",
     "running_coherence",
     "running_cross_spectrum",
@@ -45,5 +56,8 @@ __all__ = [
     "scf_exponential",
     "scf_polynomial",
     "static_loads",
+    "synthesize",
+    "synthesize_field",
+    "synthesize_points",
     "terrain_parameters",
 ]

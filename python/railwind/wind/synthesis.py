@@ -1,0 +1,272 @@
+"""FFT synthesis of wind time histories by the spectral representation method (physics §8–§9).
+
+* :func:`synthesize`: one zero-mean process from a tabulated one-sided PSD;
+* :func:`synthesize_field`: the fixed-point turbulence at points along a line (bridge deck),
+  Davenport-coherent, by the O(points) Markov recursion or a dense factorization;
+* :func:`car_load_processes`: the span-averaged processes ũ, w̃ acting on one car, sampled at
+  the discrete wind-load interval Δt_w, with or without SCFs and with the same random phases;
+* :func:`hold`: a process at Δt_w carried onto the integration step (zero-order or linear).
+
+Every process draws its phases from a stream named by ``(seed, unit)``: same inputs and seed,
+same numbers, whatever the number of threads.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from railwind import _railcore
+from railwind._checks import choice, finite_array, native, positive
+from railwind._parallel import threads
+from railwind.errors import ConfigError
+from railwind.wind.scf import scf as spanwise_correlation
+from railwind.wind.spectra import DEFAULT_DECAY, ground_spectrum, running_spectrum
+
+#: Stream units of the car-load processes: ũ and w̃ of car ``k`` use ``2k`` and ``2k + 1``.
+CAR_UNITS = {"u": 0, "w": 1}
+
+
+@dataclass(frozen=True)
+class SynthesisGrid:
+    """The time and frequency grid of a synthesis.
+
+    ``n_steps`` samples at ``dt`` (s), FFT length ``fft_len``, line spacing
+    ``df = 1/(fft_len·dt)`` (Hz), lines ``k·df`` for ``k = 1..n_lines``.
+    """
+
+    dt: float
+    n_steps: int
+    fft_len: int
+    df: float
+    n_lines: int
+
+    @classmethod
+    def of(cls, dt: float, duration: float) -> SynthesisGrid:
+        dt, duration = positive("dt", dt), positive("duration", duration)
+        n_steps, fft_len, df, n_lines = native(_railcore.synthesis_grid, dt, duration)
+        return cls(dt, n_steps, fft_len, df, n_lines)
+
+    @property
+    def frequencies(self) -> NDArray[np.float64]:
+        """The synthesized lines, Hz."""
+        return self.df * np.arange(1, self.n_lines + 1)
+
+    @property
+    def time(self) -> NDArray[np.float64]:
+        """Sample times, s."""
+        return self.dt * np.arange(self.n_steps)
+
+
+def synthesize(
+    n: ArrayLike, psd: ArrayLike, *, dt: float, duration: float, seed: int, unit: int = 0
+) -> NDArray[np.float64]:
+    """One zero-mean process with the one-sided PSD ``psd`` (unit²/Hz) tabulated at ``n`` (Hz).
+
+    ``X(p·dt) = Σ_k sqrt(2 S(n_k) Δn) cos(2π n_k p·dt + φ_k)`` by one inverse FFT (§8.1); the
+    PSD is interpolated linearly between its nodes and is zero outside them. Returns the
+    ``round(duration/dt)`` samples at ``dt`` (s). ``unit`` selects the random stream under ``seed``.
+    """
+    n_arr = finite_array("n", n, non_negative=True).ravel()
+    s_arr = finite_array("psd", psd, non_negative=True).ravel()
+    if n_arr.shape != s_arr.shape:
+        raise ConfigError(f"n and psd must have the same length, got {n_arr.size} and {s_arr.size}")
+    return native(
+        _railcore.synthesize,
+        n_arr,
+        s_arr,
+        positive("dt", dt),
+        positive("duration", duration),
+        _seed(seed),
+        int(unit),
+    )
+
+
+def synthesize_field(
+    x: ArrayLike,
+    *,
+    U: float,
+    z: float,
+    component: str = "u",
+    dt: float,
+    duration: float,
+    seed: int,
+    terrain: str = "B",
+    model: str | None = None,
+    C: float = DEFAULT_DECAY,
+    method: str = "auto",
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: bool = False,
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict]:
+    """Fixed-point turbulence ``component`` (m/s) at the points ``x`` (m) along a line.
+
+    Ground spectrum of ``model`` at height ``z`` over ``terrain``; Davenport coherence
+    ``exp(−C n |Δx|/U)`` between points (§3.5). ``method``: ``"auto"``/``"markov"`` (the O(points)
+    recursion of §8.4) or ``"dense"`` (Cholesky per coarse frequency, clipped eigen-decomposition
+    where a matrix is not positive definite); ``indexing``: ``"single"`` or ``"double"`` (Deodatis'
+    ergodic form). Returns an array of shape ``(len(x), n_steps)``, and the synthesis report
+    (method, fallbacks, clipped share) if ``report``.
+    """
+    choice("method", method, ("auto", "markov", "dense"))
+    choice("indexing", indexing, ("single", "double"))
+    x_arr = finite_array("x", x).ravel()
+    if x_arr.size == 0:
+        raise ConfigError("x must hold at least one point")
+    grid = SynthesisGrid.of(dt, duration)
+    # Tabulated exactly at the synthesized lines (shifted ones too, for the double index),
+    # so that the interpolation inside the core is exact at every line.
+    lines = grid.df * np.arange(
+        0, grid.n_lines + 2, 1.0 / (x_arr.size if indexing == "double" else 1)
+    )
+    psd = ground_spectrum(component, lines, U=U, z=z, terrain=terrain, model=model)
+    values, info = native(
+        _railcore.synthesize_field,
+        x_arr,
+        lines,
+        psd[None, :],
+        grid.dt,
+        grid.n_steps * grid.dt,
+        _seed(seed),
+        decay=positive("C", C) / positive("U", U),
+        factorization=method,
+        indexing=indexing,
+        threads=threads(),
+        coarse_frequencies=int(coarse_frequencies),
+    )
+    return (values, info) if report else values
+
+
+def synthesize_points(
+    n: ArrayLike,
+    psd: ArrayLike,
+    *,
+    coherence_n: ArrayLike,
+    coherence: ArrayLike,
+    dt: float,
+    duration: float,
+    seed: int,
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: bool = False,
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict]:
+    """Correlated processes at ``P`` points with a general real coherence (§8.3–§8.4).
+
+    ``psd``: one-sided PSDs tabulated at ``n`` (Hz), shape ``(len(n),)`` (shared) or
+    ``(P, len(n))``; ``coherence``: real symmetric matrices with unit diagonal, shape
+    ``(len(coherence_n), P, P)``, at the frequencies ``coherence_n`` (Hz), interpolated linearly
+    in between (for example the running-vehicle coherence between the cars of a train).
+    Factored by Cholesky per coarse frequency, with a clipped eigen-decomposition where a
+    matrix is not positive definite (reported). Returns ``(P, n_steps)``.
+    """
+    choice("indexing", indexing, ("single", "double"))
+    n_arr = finite_array("n", n, non_negative=True).ravel()
+    s_arr = np.atleast_2d(finite_array("psd", psd, non_negative=True))
+    c_n = finite_array("coherence_n", coherence_n, non_negative=True).ravel()
+    c_arr = finite_array("coherence", coherence)
+    if c_arr.ndim != 3 or c_arr.shape[0] != c_n.size or c_arr.shape[1] != c_arr.shape[2]:
+        raise ConfigError(
+            f"coherence must have shape (len(coherence_n), P, P) = ({c_n.size}, P, P), "
+            f"got {c_arr.shape}"
+        )
+    if s_arr.shape[1] != n_arr.size:
+        raise ConfigError(f"psd must have len(n) = {n_arr.size} columns, got {s_arr.shape[1]}")
+    # The points' positions only order the Markov path; the dense path keeps them as given.
+    x = np.arange(c_arr.shape[1], dtype=np.float64)
+    values, info = native(
+        _railcore.synthesize_field,
+        x,
+        n_arr,
+        s_arr,
+        positive("dt", dt),
+        positive("duration", duration),
+        _seed(seed),
+        coherence_n=c_n,
+        coherence=c_arr,
+        factorization="dense",
+        indexing=indexing,
+        threads=threads(),
+        coarse_frequencies=int(coarse_frequencies),
+    )
+    return (values, info) if report else values
+
+
+def hold(
+    samples: ArrayLike,
+    *,
+    dt_w: float,
+    dt: float,
+    mode: str = "zero_order",
+    steps: int | None = None,
+):
+    """A process sampled every ``dt_w`` (s) carried onto the integration step ``dt`` (s).
+
+    ``mode``: ``"zero_order"`` (the paper's update scheme: the load changes only every Δt_w) or
+    ``"linear"``. ``dt_w`` must be an integer multiple of ``dt``. Returns ``steps`` samples
+    (default: ``len(samples)·dt_w/dt``).
+    """
+    choice("mode", mode, ("zero_order", "linear"))
+    arr = finite_array("samples", samples).ravel()
+    dt_w, dt = positive("dt_w", dt_w), positive("dt", dt)
+    count = round(arr.size * dt_w / dt) if steps is None else int(steps)
+    return native(_railcore.hold, arr, dt_w, dt, count, mode)
+
+
+def car_load_processes(
+    *,
+    U: float,
+    V: float,
+    z: float,
+    dt_w: float,
+    duration: float,
+    seed: int,
+    scf: bool = True,
+    L: float = 25.0,
+    form: str = "exact",
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    car: int = 0,
+    grid_points: int = 240,
+) -> dict[str, NDArray[np.float64]]:
+    """The span-averaged turbulence ũ, w̃ (m/s) acting on one car, sampled at ``dt_w`` (§8.2, §9).
+
+    Target spectra ``S_uM J_u²`` and ``S_wM J_w²`` (``J² = 1`` when ``scf`` is false), up to the
+    Nyquist frequency ``1/(2 dt_w)``. The runs with and without SCF (and with any ``dt_w`` of the
+    same duration grid) use the same random phases: the streams depend only on ``seed`` and
+    ``car``. Returns ``time`` (s), ``u``, ``w`` (m/s) and the target ``n`` (Hz), ``psd_u``,
+    ``psd_w`` (m²/s³) on the synthesis lines.
+    """
+    grid = SynthesisGrid.of(dt_w, duration)
+    lines = grid.frequencies
+    # The spectra are smooth in log-log: evaluate on a coarse log grid, interpolate to the lines.
+    coarse = np.geomspace(lines[0], lines[-1], int(grid_points))
+    out = {"time": grid.time, "n": lines}
+    for comp in ("u", "w"):
+        flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
+        target = running_spectrum(comp, coarse, **flow)
+        if scf:
+            target = target * spanwise_correlation(comp, coarse, L=L, form=form, **flow)
+        psd = np.exp(np.interp(np.log(lines), np.log(coarse), np.log(target)))
+        out[f"psd_{comp}"] = psd
+        out[comp] = native(
+            _railcore.synthesize,
+            lines,
+            psd,
+            grid.dt,
+            grid.n_steps * grid.dt,
+            _seed(seed),
+            2 * int(car) + CAR_UNITS[comp],
+        )
+    return out
+
+
+def _seed(seed: int) -> int:
+    try:
+        value = int(seed)
+    except (TypeError, ValueError):
+        raise ConfigError(f"seed must be an integer, got {seed!r}") from None
+    if not 0 <= value < 2**64:
+        raise ConfigError(f"seed must lie in [0, 2**64), got {seed!r}")
+    return value
