@@ -19,7 +19,10 @@ fn frame(component: Component, speed: f64) -> MovingFrame {
 
 fn assert_rel(found: f64, expected: f64, tol: f64, what: &str) {
     let err = (found - expected).abs() / expected.abs();
-    assert!(err < tol, "{what}: found {found}, expected {expected} (rel err {err:.2e})");
+    assert!(
+        err < tol,
+        "{what}: found {found}, expected {expected} (rel err {err:.2e})"
+    );
 }
 
 #[test]
@@ -40,7 +43,12 @@ fn running_spectrum_tends_to_the_ground_spectrum_as_the_vehicle_stops() {
     let g = ground(Component::U);
     let slow = frame(Component::U, 1e-3);
     for n in [0.01, 0.3, 3.0, 30.0] {
-        assert_rel(slow.spectrum(n), g.psd(n), 2e-3, &format!("S_uM({n}) at V→0"));
+        assert_rel(
+            slow.spectrum(n),
+            g.psd(n),
+            2e-3,
+            &format!("S_uM({n}) at V→0"),
+        );
     }
 }
 
@@ -66,8 +74,12 @@ fn running_coherence_matches_the_reference_table() {
     // physics §6.5, base case, Δ = L/3 = 25/3 m, magnitude coherence [computed].
     let dx = 25.0 / 3.0;
     let x = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0];
-    let coh_u = [0.9762, 0.9491, 0.8612, 0.7227, 0.5174, 0.2825, 0.2045, 0.1547, 0.1322];
-    let coh_w = [0.9351, 0.8941, 0.7824, 0.6272, 0.4147, 0.1879, 0.1312, 0.1041, 0.0930];
+    let coh_u = [
+        0.9762, 0.9491, 0.8612, 0.7227, 0.5174, 0.2825, 0.2045, 0.1547, 0.1322,
+    ];
+    let coh_w = [
+        0.9351, 0.8941, 0.7824, 0.6272, 0.4147, 0.1879, 0.1312, 0.1041, 0.0930,
+    ];
     for (component, table) in [(Component::U, coh_u), (Component::W, coh_w)] {
         let f = frame(component, 60.0);
         for i in 0..x.len() {

@@ -69,7 +69,9 @@ impl MovingFrame {
         positive("V", speed)?;
         positive("C", decay)?;
         positive("n_low", quadrature.n_low)?;
-        if !(quadrature.n_high > quadrature.n_low) || quadrature.cells < 16 {
+        if quadrature.n_high.partial_cmp(&quadrature.n_low) != Some(std::cmp::Ordering::Greater)
+            || quadrature.cells < 16
+        {
             return Err(Error::InvalidArgument {
                 name: "n_high",
                 value: quadrature.n_high,
@@ -161,7 +163,9 @@ impl MovingFrame {
     /// [`spectrum`](Self::spectrum) at every frequency of `n`, in parallel on `threads` threads.
     pub fn spectra(&self, n: &[f64], threads: usize) -> Result<Vec<f64>> {
         check_frequencies(n)?;
-        in_pool(threads, || n.par_iter().map(|&f| self.spectrum(f)).collect())
+        in_pool(threads, || {
+            n.par_iter().map(|&f| self.spectrum(f)).collect()
+        })
     }
 
     /// [`cross_spectrum`](Self::cross_spectrum) on the grid `n × dx` (n-major), in parallel.
