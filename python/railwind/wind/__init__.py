@@ -5,6 +5,7 @@ SI units; frequencies ``n`` in Hz; one-sided spectra. ``component`` is ``"u"`` (
 lateral to the car) or ``"w"`` (vertical).
 """
 
+from railwind.wind.car_loads import car_wind_load_variance, car_wind_loads
 from railwind.wind.coherence import (
     PolynomialCoherence,
     exact_coherence,
@@ -41,6 +42,8 @@ __all__ = [
     "buffeting_gains",
     "car_force_spectra",
     "car_load_processes",
+    "car_wind_load_variance",
+    "car_wind_loads",
     "exact_coherence",
     "fit_alpha0",
     "fit_polynomial",

@@ -1,0 +1,92 @@
+"""Wind-load time histories on one running car: mean loads plus buffeting, at the discrete
+interval Δt_w (physics §7.1, §7.4, §8.2, §9).
+
+The span-averaged turbulence ũ, w̃ of :func:`railwind.wind.synthesis.car_load_processes` (with
+or without the SCFs, same random phases) is turned into side force, lift and rolling moment by
+the quasi-steady gains of :func:`railwind.wind.forces.buffeting_gains` and added to the mean
+loads of the cosine rule. The rolling moment is transferred from the coefficients' reference
+height to the car-body centre of gravity, where the vehicle model applies the loads.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from railwind._checks import choice, positive
+from railwind.errors import ConfigError
+from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, static_loads
+from railwind.wind.spectra import DEFAULT_DECAY
+from railwind.wind.synthesis import car_load_processes
+
+
+def car_wind_loads(
+    *,
+    U: float,
+    V: float,
+    z: float,
+    dt_w: float,
+    duration: float,
+    seed: int,
+    scf: bool = True,
+    car: CarAerodynamics | None = None,
+    axes: str = "wind",
+    form: str = "exact",
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    reference_height: float = 0.0,
+    cg_height: float = 0.0,
+    car_index: int = 0,
+) -> dict[str, NDArray[np.float64]]:
+    """Side force (N, + leeward), lift (N, + up) and rolling moment about the car-body CG
+    (N·m, + overturning to leeward) on car ``car_index``, sampled every ``dt_w`` (s).
+
+    ``U``: mean cross-wind (m/s) at height ``z`` (m); ``V``: running speed (m/s). ``scf``
+    switches the spanwise correlation functions; the phases depend only on ``seed`` and
+    ``car_index``, so the runs with and without SCF see the same turbulence. The moment of the
+    coefficients acts about a point ``reference_height`` (m above rail top) on the car's centre
+    line and is carried to the CG at ``cg_height`` by ``M_CG = M_ref − F_y (h_CG − h_ref)``
+    (physics §7.1). Returns ``time``, ``side``, ``lift``, ``roll`` and the processes ``u``, ``w``.
+    """
+    choice("axes", axes, AXES)
+    car = CarAerodynamics() if car is None else car
+    arm = float(cg_height) - float(reference_height)
+    if not np.isfinite(arm):
+        raise ConfigError(f"cg_height − reference_height must be finite, got {arm!r}")
+    processes = car_load_processes(
+        U=U,
+        V=positive("V", V),
+        z=z,
+        dt_w=dt_w,
+        duration=duration,
+        seed=seed,
+        scf=scf,
+        L=car.length,
+        form=form,
+        terrain=terrain,
+        C=C,
+        car=car_index,
+    )
+    mean = static_loads(car, U)
+    gains = buffeting_gains(car, U, axes)
+    u, w = processes["u"], processes["w"]
+    loads = {name: mean[name] + g_u * u + g_w * w for name, (g_u, g_w) in gains.items()}
+    loads["roll"] = loads["roll"] - loads["side"] * arm
+    return {"time": processes["time"], **loads, "u": u, "w": w}
+
+
+def car_wind_load_variance(
+    processes: dict[str, NDArray[np.float64]],
+    *,
+    U: float,
+    car: CarAerodynamics | None = None,
+    axes: str = "wind",
+) -> dict[str, float]:
+    """Target variance (N², N²m²) of each buffeting load from the line spectra that
+    :func:`car_load_processes` synthesized: ``g_u² Σ S_u Δn + g_w² Σ S_w Δn`` (ũ, w̃ independent)."""
+    car = CarAerodynamics() if car is None else car
+    dn = float(processes["n"][1] - processes["n"][0])
+    var_u = float(np.sum(processes["psd_u"]) * dn)
+    var_w = float(np.sum(processes["psd_w"]) * dn)
+    gains = buffeting_gains(car, U, axes)
+    return {name: g_u**2 * var_u + g_w**2 * var_w for name, (g_u, g_w) in gains.items()}
