@@ -1,0 +1,64 @@
+"""Scenario files: defaults, TOML round trip, dotted overrides, and errors that name the path."""
+
+import doctest
+import re
+
+import pytest
+
+import railwind.scenario as sc
+from railwind import ConfigError
+from railwind.scenario import Scenario
+
+
+def test_default_is_the_papers_base_case():
+    s = Scenario.default()
+    assert (s.wind.U, s.wind.z, s.wind.terrain, s.run.speed) == (25.0, 20.0, "B", 60.0)
+    assert s.wind.scf and s.wind.dt_w == 0.05
+
+
+def test_toml_round_trip_keeps_every_value(tmp_path):
+    s = Scenario.default().with_values({"wind.U": 30.0, "track.profiles": "lma_60n"})
+    path = tmp_path / "case.toml"
+    path.write_text(s.to_toml())
+    assert Scenario.from_toml(path) == s
+
+
+def test_partial_file_takes_defaults(tmp_path):
+    path = tmp_path / "case.toml"
+    path.write_text("[run]\nspeed = 40.0\n[wind.car]\nside = 1.2\n")
+    s = Scenario.from_toml(path)
+    assert s.run.speed == 40.0 and s.wind.car.side == 1.2 and s.wind.U == 25.0
+
+
+def test_assignments_parse_as_toml_values():
+    assert sc.parse_assignment("wind.U=30") == ("wind.U", 30)
+    assert sc.parse_assignment("wind.scf=false") == ("wind.scf", False)
+    assert sc.parse_assignment("track.irregularity=none") == ("track.irregularity", "none")
+
+
+@pytest.mark.parametrize(
+    ("text", "needle"),
+    [
+        ("[wind]\nspeeed = 3\n", "unknown key 'wind.speeed'"),
+        ("[wind.car]\nlength = -1\n", "wind.car.length = -1"),
+        ("[solver]\ndt = 0.0003\n", "integer multiple"),
+        ("[track]\nwavelength_min = 90.0\n", "wavelength_max"),
+        ("[run\n", "not valid TOML"),
+    ],
+)
+def test_bad_files_name_the_field(tmp_path, text, needle):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match=re.escape(needle)):
+        Scenario.from_toml(path)
+
+
+def test_unknown_override_and_missing_file_are_errors(tmp_path):
+    with pytest.raises(ConfigError, match=re.escape("unknown scenario key 'wind.speed'")):
+        Scenario.default().with_values({"wind.speed": 3.0})
+    with pytest.raises(ConfigError, match="cannot read scenario file"):
+        Scenario.from_toml(tmp_path / "missing.toml")
+
+
+def test_module_example_runs():
+    assert doctest.testmod(sc).failed == 0
