@@ -13,6 +13,7 @@ from railwind.wind.coherence import (
     fit_polynomial,
     running_coherence,
 )
+from railwind.wind.deck_loads import DeckAerodynamics, deck_load_gains, deck_wind_loads
 from railwind.wind.forces import CarAerodynamics, buffeting_gains, car_force_spectra, static_loads
 from railwind.wind.scf import scf, scf_exponential, scf_polynomial
 from railwind.wind.spectra import (
@@ -36,6 +37,7 @@ from railwind.wind.synthesis import (
 
 __all__ = [
     "CarAerodynamics",
+    "DeckAerodynamics",
     "PolynomialCoherence",
     "SynthesisGrid",
     "Terrain",
@@ -44,6 +46,8 @@ __all__ = [
     "car_load_processes",
     "car_wind_load_variance",
     "car_wind_loads",
+    "deck_load_gains",
+    "deck_wind_loads",
     "exact_coherence",
     "fit_alpha0",
     "fit_polynomial",

@@ -1,0 +1,92 @@
+"""Quasi-steady wind loads per unit length on the bridge deck (physics §10): mean and buffeting
+drag, lift and moment at the deck nodes, from fixed-point u and w fields along the span with
+Davenport coherence (§3, §8.3–§8.4), sampled every Δt_w.
+
+The SCF does not touch these loads: the deck sees the fixed-point wind. The girder's
+coefficients are those of the girder with the train on it; drag is referred to the depth D
+(Chinese practice, C_H), lift to the width B, moment to B² (§10.1). Signs: drag + leeward,
+lift + up, moment + windward edge up (nose-up); the bridge model maps them to its axes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from pydantic import BaseModel, ConfigDict, Field
+
+from railwind._checks import positive
+from railwind.wind.spectra import DEFAULT_DECAY
+from railwind.wind.synthesis import synthesize_field
+
+_W_FIELD_SALT = 0x5752_4957_4E44_0057  # separates the w field's streams from the u field's
+
+
+class DeckAerodynamics(BaseModel):
+    """Section and three-component coefficients of the box girder with the train on it.
+
+    Placeholders of physics §10.3 (the paper's Table 4 is lost): order-of-magnitude values.
+    """
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    width: float = Field(12.0, gt=0, description="deck width B, m [literature, unchecked; §12]")
+    depth: float = Field(3.05, gt=0, description="girder depth D, m [default, assumed; §12]")
+    air_density: float = Field(1.225, gt=0, description="air density ρ, kg/m³ [default, assumed]")
+    drag: float = Field(1.3, description="drag coefficient C_H on D [default, assumed; §10.3]")
+    lift: float = Field(-0.1, description="lift coefficient C_L on B [default, assumed; §10.3]")
+    moment: float = Field(0.02, description="moment coefficient C_M on B² [default, assumed]")
+    drag_slope: float = Field(0.0, description="dC_H/dα, 1/rad [default, assumed]")
+    lift_slope: float = Field(2.0, description="dC_L/dα, 1/rad [default, assumed; §10.3]")
+    moment_slope: float = Field(0.5, description="dC_M/dα, 1/rad [default, assumed; §10.3]")
+
+
+def deck_load_gains(deck: DeckAerodynamics, U: float) -> dict[str, tuple[float, float, float]]:
+    """``(mean, g_u, g_w)`` with ``load = mean + g_u u + g_w w`` per unit length (§10.1):
+    N/m for drag and lift, N·m/m for the moment."""
+    q = 0.5 * deck.air_density * positive("U", U) ** 2
+    b, d = deck.width, deck.depth
+    # (reference area per length × coefficient, × slope, wind-axis cross term), all per metre
+    terms = {
+        "drag": (d * deck.drag, d * deck.drag_slope - b * deck.lift),
+        "lift": (b * deck.lift, b * deck.lift_slope + d * deck.drag),
+        "moment": (b * b * deck.moment, b * b * deck.moment_slope),
+    }
+    return {name: (q * c, 2 * q * c / U, q * c_w / U) for name, (c, c_w) in terms.items()}
+
+
+def deck_wind_loads(
+    x: ArrayLike,
+    *,
+    U: float,
+    z: float,
+    dt_w: float,
+    duration: float,
+    seed: int,
+    deck: DeckAerodynamics | None = None,
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+) -> dict[str, NDArray[np.float64]]:
+    """Drag, lift (N/m) and moment (N·m/m) at the deck nodes ``x`` (m along the bridge),
+    arrays of shape ``(len(x), n_steps)`` sampled every ``dt_w`` (s); also ``time`` and the
+    fields ``u``, ``w`` (m/s).
+
+    ``u`` and ``w`` are independent fixed-point fields (Simiu and Panofsky spectra at height
+    ``z``, Davenport coherence with decay ``C`` along the deck), each from its own streams of
+    ``seed``; the same ``seed`` gives the same loads whatever the number of threads.
+    """
+    deck = DeckAerodynamics() if deck is None else deck
+    common = dict(U=U, z=z, dt=dt_w, duration=duration, terrain=terrain, C=C)
+    u = synthesize_field(x, component="u", seed=seed, **common)
+    w = synthesize_field(x, component="w", seed=_w_seed(seed), **common)
+    out = {"time": dt_w * np.arange(u.shape[1]), "u": u, "w": w}
+    for name, (mean, g_u, g_w) in deck_load_gains(deck, U).items():
+        out[name] = mean + g_u * u + g_w * w
+    return out
+
+
+def _w_seed(seed: int) -> int:
+    """SplitMix64 of the seed and a fixed salt: a reproducible, unrelated seed for the w field."""
+    z = (int(seed) ^ _W_FIELD_SALT) + 0x9E37_79B9_7F4A_7C15 & (2**64 - 1)
+    z = (z ^ (z >> 30)) * 0xBF58_476D_1CE4_E5B9 & (2**64 - 1)
+    z = (z ^ (z >> 27)) * 0x94D0_49BB_1331_11EB & (2**64 - 1)
+    return z ^ (z >> 31)
