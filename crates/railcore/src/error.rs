@@ -39,6 +39,21 @@ pub enum Error {
     /// A numerical factorization that could not be completed.
     #[error("factorization failed for {what} at frequency {frequency} Hz")]
     Factorization { what: &'static str, frequency: f64 },
+    /// A matrix that must be non-singular (or positive definite) and is not.
+    #[error("{what} is singular or not positive definite")]
+    Singular { what: &'static str },
+    /// An implicit step or an equilibrium solve that did not converge (Newton iterations
+    /// exhausted, or a non-finite state): the time reached, the iterations spent and the
+    /// last residual norm (∞ if it was not finite).
+    #[error(
+        "solver failed ({what}) at t = {time} s after {iterations} iterations, residual {residual}"
+    )]
+    Solver {
+        what: &'static str,
+        time: f64,
+        iterations: usize,
+        residual: f64,
+    },
 }
 
 /// Checks that `value` is finite and strictly positive.

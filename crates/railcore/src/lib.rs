@@ -10,6 +10,8 @@
 //!    spectral-representation synthesis of load processes and multi-point fields
 //!    ([`wind::synthesis`]).
 //! 2. Contact, vehicle, bridge and the implicit integrator follow in later modules.
+//! 3. [`solver`]: the [`solver::Model`] contract (`M q̈ + C q̇ + K q = f(t, q, q̇)`), the
+//!    generalized-α integrator with Newton iterations, the static solver and the eigenmodes.
 //!
 //! Conventions: SI units; frequencies in Hz; one-sided PSDs with `sigma^2 = ∫ S(n) dn`;
 //! every random quantity comes from a named, seeded stream ([`rng`]) so that results do not
@@ -18,6 +20,7 @@
 pub mod error;
 pub mod linalg;
 pub mod rng;
+pub mod solver;
 pub mod wind;
 
 pub use error::{Error, Result};

@@ -1,0 +1,447 @@
+//! The generalized-α time integrator (Chung & Hulbert 1993) with Newton iterations on the
+//! nonlinear force; Newmark's average acceleration and HHT-α are special cases.
+//!
+//! Owns [`Params`] (the scheme's constants), [`Options`] (step, tolerances, iteration
+//! limit), [`integrate`] (the time loop with an observer that may stop it) and
+//! [`Summary`]. Relies on [`super::model`] and [`super::factor`]; knows nothing of the
+//! model's physics.
+//!
+//! # The scheme
+//!
+//! With step `h`, the Newmark relations
+//! `q₁ = q₀ + h v₀ + h² [(½ − β) a₀ + β a₁]`, `v₁ = v₀ + h [(1 − γ) a₀ + γ a₁]`, and the
+//! balance at the intermediate point
+//! `M a_{1−αm} + C v_{1−αf} + K q_{1−αf} = f(t_{1−αf}, q_{1−αf}, v_{1−αf})`,
+//! `x_{1−α} = (1 − α) x₁ + α x₀`. Chung & Hulbert's optimal choice for a spectral radius
+//! at infinite frequency `ρ∞ ∈ [0, 1]`:
+//! `αm = (2ρ∞ − 1)/(ρ∞ + 1)`, `αf = ρ∞/(ρ∞ + 1)`, `γ = ½ − αm + αf`,
+//! `β = ¼ (1 − αm + αf)²` (second order, unconditionally stable).
+//!
+//! Newton iterates on `q₁`; the Jacobian is
+//! `S + Bᵀ W B`, `S = (1−αm)/(βh²) M + (1−αf)γ/(βh) C + (1−αf) K` (constant: factored once
+//! per run, block by block) and `W = (1−αf) [K_t + γ/(βh) C_t]` from the force's low-rank
+//! [`Tangent`](super::Tangent), applied with Woodbury.
+
+use std::ops::ControlFlow;
+
+use super::factor::{BlockFactor, WoodburyWork};
+use super::model::{Matrix, Model, Tangent};
+use crate::error::{Error, Result, all_finite, positive};
+
+/// The constants of one member of the generalized-α family.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    pub alpha_m: f64,
+    pub alpha_f: f64,
+    pub beta: f64,
+    pub gamma: f64,
+}
+
+impl Params {
+    /// Chung & Hulbert's optimal parameters for spectral radius `rho_inf ∈ [0, 1]` at
+    /// infinite frequency (1: no numerical damping; 0: asymptotic annihilation).
+    pub fn chung_hulbert(rho_inf: f64) -> Result<Self> {
+        unit_interval("rho_inf", rho_inf)?;
+        let alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+        let alpha_f = rho_inf / (rho_inf + 1.0);
+        Ok(Self::from_alphas(alpha_m, alpha_f))
+    }
+
+    /// Newmark's average acceleration (trapezoidal rule): `β = ¼`, `γ = ½`, `αm = αf = 0`.
+    pub fn newmark_average() -> Self {
+        Self::from_alphas(0.0, 0.0)
+    }
+
+    /// Hilber–Hughes–Taylor α with `rho_inf ∈ [½, 1]`: `αm = 0`,
+    /// `αf = (1 − ρ∞)/(1 + ρ∞)` (HHT's `α = −αf ∈ [−⅓, 0]`).
+    pub fn hht(rho_inf: f64) -> Result<Self> {
+        unit_interval("rho_inf", rho_inf)?;
+        if rho_inf < 0.5 {
+            return Err(Error::InvalidArgument {
+                name: "rho_inf",
+                value: rho_inf,
+                reason: "HHT-alpha needs rho_inf in [0.5, 1]",
+            });
+        }
+        Ok(Self::from_alphas(0.0, (1.0 - rho_inf) / (1.0 + rho_inf)))
+    }
+
+    /// The second-order, optimally dissipative `β`, `γ` for given `αm`, `αf`.
+    fn from_alphas(alpha_m: f64, alpha_f: f64) -> Self {
+        let gamma = 0.5 - alpha_m + alpha_f;
+        let beta = 0.25 * (1.0 - alpha_m + alpha_f).powi(2);
+        Self {
+            alpha_m,
+            alpha_f,
+            beta,
+            gamma,
+        }
+    }
+
+    /// The coefficients `(c_m, c_c, c_k)` of the linear effective matrix for step `h`.
+    pub fn effective(&self, h: f64) -> (f64, f64, f64) {
+        (
+            (1.0 - self.alpha_m) / (self.beta * h * h),
+            (1.0 - self.alpha_f) * self.gamma / (self.beta * h),
+            1.0 - self.alpha_f,
+        )
+    }
+}
+
+/// Step and Newton settings of [`integrate`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Time step `h`, s.
+    pub dt: f64,
+    /// Scheme constants (default: Chung–Hulbert with ρ∞ = 0.8, a common choice that damps
+    /// the spurious high modes of stiff contact while keeping the bridge's modes
+    /// [default, assumed]).
+    pub params: Params,
+    /// Relative tolerance on the residual norm, against `‖M a‖ + ‖C v‖ + ‖K q‖ + ‖f‖`.
+    pub rel_tol: f64,
+    /// Absolute tolerance on the residual norm (model units, N for SI models).
+    pub abs_tol: f64,
+    /// Newton corrections allowed per step before the step fails.
+    pub max_iterations: usize,
+}
+
+impl Options {
+    /// Defaults for step `dt`: ρ∞ = 0.8, `rel_tol = 1e-9`, `abs_tol = 1e-9`, 20 iterations.
+    pub fn new(dt: f64) -> Self {
+        const RHO: f64 = 0.8;
+        Self {
+            dt,
+            params: Params::from_alphas((2.0 * RHO - 1.0) / (RHO + 1.0), RHO / (RHO + 1.0)),
+            rel_tol: 1e-9,
+            abs_tol: 1e-9,
+            max_iterations: 20,
+        }
+    }
+
+    fn check(&self) -> Result<()> {
+        positive("dt", self.dt)?;
+        positive("rel_tol", self.rel_tol)?;
+        positive("abs_tol", self.abs_tol)?;
+        if self.max_iterations == 0 {
+            return Err(Error::InvalidArgument {
+                name: "max_iterations",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// What the observer sees after each converged step (and once for the initial state, with
+/// `step = 0` and `iterations = 0`).
+#[derive(Debug, Clone, Copy)]
+pub struct StepState<'a> {
+    pub step: usize,
+    /// Time, s.
+    pub t: f64,
+    pub q: &'a [f64],
+    pub v: &'a [f64],
+    pub a: &'a [f64],
+    /// Newton corrections this step needed.
+    pub iterations: usize,
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Summary {
+    /// Steps completed.
+    pub steps: usize,
+    /// Time reached, s.
+    pub t_end: f64,
+    /// True if the observer stopped the run before `n_steps`.
+    pub stopped: bool,
+    /// Newton corrections over the whole run, and the most in one step.
+    pub total_iterations: usize,
+    pub max_iterations_in_step: usize,
+}
+
+/// The state and scratch of a run.
+struct Run {
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    q1: Vec<f64>,
+    v1: Vec<f64>,
+    a1: Vec<f64>,
+    qa: Vec<f64>,
+    va: Vec<f64>,
+    aa: Vec<f64>,
+    f: Vec<f64>,
+    r: Vec<f64>,
+    tmp: Vec<f64>,
+    w: Vec<f64>,
+    tangent: Tangent,
+    woodbury: WoodburyWork,
+}
+
+/// Integrates `model` from `(t0, q0, v0)` over `n_steps` steps of `options.dt`.
+///
+/// The initial acceleration is `M⁻¹ (f(t0, q0, v0) − C v0 − K q0)`. After the initial
+/// state and every converged step, `observer(model, state)` is called; returning
+/// `ControlFlow::Break(())` ends the run with its data kept (e.g. a derailment).
+///
+/// Errors: `InvalidArgument` for a bad step or tolerance, `ShapeMismatch`/`NonFinite` for
+/// bad initial vectors, `Singular` if `M` or the effective matrix cannot be factored,
+/// `Solver` (time, iterations, residual) if Newton does not converge or the state stops
+/// being finite, and any error of `model.force`.
+pub fn integrate<M: Model>(
+    model: &mut M,
+    q0: &[f64],
+    v0: &[f64],
+    t0: f64,
+    n_steps: usize,
+    options: &Options,
+    mut observer: impl FnMut(&M, &StepState<'_>) -> ControlFlow<()>,
+) -> Result<Summary> {
+    options.check()?;
+    let n = model.n_dof();
+    check_state(n, q0, v0)?;
+    let h = options.dt;
+    let p = options.params;
+    let mut run = Run::new(q0, v0);
+    run.initial_acceleration(model, t0)?;
+    let mut summary = Summary {
+        steps: 0,
+        t_end: t0,
+        stopped: false,
+        total_iterations: 0,
+        max_iterations_in_step: 0,
+    };
+    let first = StepState {
+        step: 0,
+        t: t0,
+        q: &run.q,
+        v: &run.v,
+        a: &run.a,
+        iterations: 0,
+    };
+    if observer(model, &first).is_break() {
+        summary.stopped = true;
+        return Ok(summary);
+    }
+    let mut s = BlockFactor::new(model.linear(), p.effective(h), "effective matrix")?;
+    for step in 1..=n_steps {
+        let t1 = t0 + step as f64 * h;
+        let iterations = run.step(model, &mut s, t1 - h, options)?;
+        std::mem::swap(&mut run.q, &mut run.q1);
+        std::mem::swap(&mut run.v, &mut run.v1);
+        std::mem::swap(&mut run.a, &mut run.a1);
+        summary.steps = step;
+        summary.t_end = t1;
+        summary.total_iterations += iterations;
+        summary.max_iterations_in_step = summary.max_iterations_in_step.max(iterations);
+        let state = StepState {
+            step,
+            t: t1,
+            q: &run.q,
+            v: &run.v,
+            a: &run.a,
+            iterations,
+        };
+        if observer(model, &state).is_break() {
+            summary.stopped = true;
+            break;
+        }
+    }
+    Ok(summary)
+}
+
+impl Run {
+    fn new(q0: &[f64], v0: &[f64]) -> Self {
+        let n = q0.len();
+        let z = || vec![0.0; n];
+        Self {
+            q: q0.to_vec(),
+            v: v0.to_vec(),
+            a: z(),
+            q1: z(),
+            v1: z(),
+            a1: z(),
+            qa: z(),
+            va: z(),
+            aa: z(),
+            f: z(),
+            r: z(),
+            tmp: z(),
+            w: Vec::new(),
+            tangent: Tangent::new(),
+            woodbury: WoodburyWork::default(),
+        }
+    }
+
+    /// `a = M⁻¹ (f − C v − K q)` at the initial state.
+    fn initial_acceleration<M: Model>(&mut self, model: &mut M, t0: f64) -> Result<()> {
+        model.force(t0, &self.q, &self.v, &mut self.f, None)?;
+        let sys = model.linear();
+        let mut mass = BlockFactor::new(sys, (1.0, 0.0, 0.0), "mass matrix")?;
+        sys.apply(Matrix::Damping, &self.v, &mut self.tmp);
+        self.a.copy_from_slice(&self.f);
+        sub(&mut self.a, &self.tmp);
+        sys.apply(Matrix::Stiffness, &self.q, &mut self.tmp);
+        sub(&mut self.a, &self.tmp);
+        mass.solve_in_place(&mut self.a);
+        finite_or_fail(&self.a, t0, 0, f64::INFINITY, "initial acceleration")
+    }
+
+    /// One step from `t0` to `t0 + h`: Newton on `q₁`, leaves `(q1, v1, a1)`; returns the
+    /// number of corrections.
+    fn step<M: Model>(
+        &mut self,
+        model: &mut M,
+        s: &mut BlockFactor,
+        t0: f64,
+        options: &Options,
+    ) -> Result<usize> {
+        let (h, p) = (options.dt, options.params);
+        let t1 = t0 + h;
+        let ta = t0 + (1.0 - p.alpha_f) * h;
+        // Predictor: a₁ = a₀ (exact for constant acceleration).
+        for i in 0..self.q.len() {
+            self.q1[i] = self.q[i] + h * self.v[i] + 0.5 * h * h * self.a[i];
+        }
+        let mut residual = f64::INFINITY;
+        for iteration in 0..=options.max_iterations {
+            self.kinematics(p, h);
+            self.tangent.clear();
+            model.force(ta, &self.qa, &self.va, &mut self.f, Some(&mut self.tangent))?;
+            let scale;
+            (residual, scale) = self.residual(model);
+            if !residual.is_finite() {
+                return Err(solver_error("non-finite residual", t1, iteration, residual));
+            }
+            if residual <= options.abs_tol + options.rel_tol * scale {
+                return Ok(iteration);
+            }
+            if iteration == options.max_iterations {
+                break;
+            }
+            // Newton correction: (S + Bᵀ W B) Δ = −R.
+            let (_, cc, ck) = p.effective(h);
+            self.tangent.combined(ck, cc, &mut self.w);
+            for x in self.r.iter_mut() {
+                *x = -*x;
+            }
+            self.woodbury
+                .solve(s, &self.tangent.rows, &self.w, &mut self.r)
+                .map_err(|_| solver_error("singular Newton matrix", t1, iteration, residual))?;
+            for (q, d) in self.q1.iter_mut().zip(&self.r) {
+                *q += d;
+            }
+        }
+        Err(solver_error(
+            "Newton iterations exhausted",
+            t1,
+            options.max_iterations,
+            residual,
+        ))
+    }
+
+    /// `a₁`, `v₁` from `q₁` (Newmark), and the intermediate-point states.
+    fn kinematics(&mut self, p: Params, h: f64) {
+        let bh2 = p.beta * h * h;
+        for i in 0..self.q.len() {
+            let a1 =
+                (self.q1[i] - self.q[i] - h * self.v[i] - (0.5 - p.beta) * h * h * self.a[i]) / bh2;
+            self.a1[i] = a1;
+            self.v1[i] = self.v[i] + h * ((1.0 - p.gamma) * self.a[i] + p.gamma * a1);
+            self.qa[i] = (1.0 - p.alpha_f) * self.q1[i] + p.alpha_f * self.q[i];
+            self.va[i] = (1.0 - p.alpha_f) * self.v1[i] + p.alpha_f * self.v[i];
+            self.aa[i] = (1.0 - p.alpha_m) * a1 + p.alpha_m * self.a[i];
+        }
+    }
+
+    /// `R = M a_α + C v_α + K q_α − f` into `self.r`; returns `(‖R‖, scale)`.
+    fn residual<M: Model>(&mut self, model: &M) -> (f64, f64) {
+        let sys = model.linear();
+        let mut scale = norm(&self.f);
+        self.r.iter_mut().zip(&self.f).for_each(|(r, f)| *r = -f);
+        for (which, x) in [
+            (Matrix::Mass, &self.aa),
+            (Matrix::Damping, &self.va),
+            (Matrix::Stiffness, &self.qa),
+        ] {
+            sys.apply(which, x, &mut self.tmp);
+            scale += norm(&self.tmp);
+            self.r.iter_mut().zip(&self.tmp).for_each(|(r, t)| *r += t);
+        }
+        (norm(&self.r), scale)
+    }
+}
+
+fn check_state(n: usize, q0: &[f64], v0: &[f64]) -> Result<()> {
+    for (name, x) in [("q0", q0), ("v0", v0)] {
+        if x.len() != n {
+            return Err(Error::ShapeMismatch {
+                name,
+                found: x.len(),
+                expected: n,
+            });
+        }
+        all_finite(name, x)?;
+    }
+    Ok(())
+}
+
+fn unit_interval(name: &'static str, x: f64) -> Result<()> {
+    if (0.0..=1.0).contains(&x) {
+        Ok(())
+    } else {
+        Err(Error::InvalidArgument {
+            name,
+            value: x,
+            reason: "must be in [0, 1]",
+        })
+    }
+}
+
+/// The solver error, with a non-finite residual reported as ∞ (never NaN).
+pub(crate) fn solver_error(what: &'static str, time: f64, iterations: usize, r: f64) -> Error {
+    Error::Solver {
+        what,
+        time,
+        iterations,
+        residual: if r.is_finite() { r } else { f64::INFINITY },
+    }
+}
+
+fn finite_or_fail(x: &[f64], t: f64, it: usize, r: f64, what: &'static str) -> Result<()> {
+    if x.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(solver_error(what, t, it, r))
+    }
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+fn sub(a: &mut [f64], b: &[f64]) {
+    a.iter_mut().zip(b).for_each(|(x, y)| *x -= y);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn special_cases_have_their_textbook_constants() {
+        let nm = Params::newmark_average();
+        assert_eq!((nm.beta, nm.gamma), (0.25, 0.5));
+        let ch = Params::chung_hulbert(1.0).unwrap();
+        assert!((ch.alpha_m - 0.5).abs() < 1e-15 && (ch.alpha_f - 0.5).abs() < 1e-15);
+        assert!((ch.gamma - 0.5).abs() < 1e-15 && (ch.beta - 0.25).abs() < 1e-15);
+        let hht = Params::hht(0.5).unwrap();
+        assert!((hht.alpha_f - 1.0 / 3.0).abs() < 1e-15 && hht.alpha_m == 0.0);
+        assert!(Params::hht(0.3).is_err() && Params::chung_hulbert(1.5).is_err());
+        let d = Options::new(1e-3).params;
+        let e = Params::chung_hulbert(0.8).unwrap();
+        assert!((d.alpha_m - e.alpha_m).abs() < 1e-15 && (d.beta - e.beta).abs() < 1e-15);
+    }
+}
