@@ -6,6 +6,12 @@ lateral to the car) or ``"w"`` (vertical).
 """
 
 from railwind.wind.car_loads import car_wind_load_variance, car_wind_loads
+from railwind.wind.car_points import (
+    car_point_processes,
+    car_point_wind_loads,
+    discrete_scf,
+    load_points,
+)
 from railwind.wind.coherence import (
     PolynomialCoherence,
     exact_coherence,
@@ -29,6 +35,7 @@ from railwind.wind.spectra import (
 from railwind.wind.synthesis import (
     SynthesisGrid,
     car_load_processes,
+    derive_seed,
     hold,
     synthesize,
     synthesize_field,
@@ -44,10 +51,14 @@ __all__ = [
     "buffeting_gains",
     "car_force_spectra",
     "car_load_processes",
+    "car_point_processes",
+    "car_point_wind_loads",
     "car_wind_load_variance",
     "car_wind_loads",
     "deck_load_gains",
     "deck_wind_loads",
+    "derive_seed",
+    "discrete_scf",
     "exact_coherence",
     "fit_alpha0",
     "fit_polynomial",
@@ -55,6 +66,7 @@ __all__ = [
     "ground_spectrum",
     "ground_variance",
     "hold",
+    "load_points",
     "mean_wind",
     "running_coherence",
     "running_cross_spectrum",

@@ -16,9 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from railwind._checks import positive
 from railwind.wind.spectra import DEFAULT_DECAY
-from railwind.wind.synthesis import synthesize_field
-
-_W_FIELD_SALT = 0x5752_4957_4E44_0057  # separates the w field's streams from the u field's
+from railwind.wind.synthesis import derive_seed, synthesize_field
 
 
 class DeckAerodynamics(BaseModel):
@@ -77,16 +75,8 @@ def deck_wind_loads(
     deck = DeckAerodynamics() if deck is None else deck
     common = dict(U=U, z=z, dt=dt_w, duration=duration, terrain=terrain, C=C)
     u = synthesize_field(x, component="u", seed=seed, **common)
-    w = synthesize_field(x, component="w", seed=_w_seed(seed), **common)
+    w = synthesize_field(x, component="w", seed=derive_seed(seed, "deck", "w"), **common)
     out = {"time": dt_w * np.arange(u.shape[1]), "u": u, "w": w}
     for name, (mean, g_u, g_w) in deck_load_gains(deck, U).items():
         out[name] = mean + g_u * u + g_w * w
     return out
-
-
-def _w_seed(seed: int) -> int:
-    """SplitMix64 of the seed and a fixed salt: a reproducible, unrelated seed for the w field."""
-    z = (int(seed) ^ _W_FIELD_SALT) + 0x9E37_79B9_7F4A_7C15 & (2**64 - 1)
-    z = (z ^ (z >> 30)) * 0xBF58_476D_1CE4_E5B9 & (2**64 - 1)
-    z = (z ^ (z >> 27)) * 0x94D0_49BB_1331_11EB & (2**64 - 1)
-    return z ^ (z >> 31)

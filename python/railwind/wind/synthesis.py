@@ -13,6 +13,7 @@ same numbers, whatever the number of threads.
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -260,6 +261,13 @@ def car_load_processes(
             2 * int(car) + CAR_UNITS[comp],
         )
     return out
+
+
+def derive_seed(seed: int, *labels: object) -> int:
+    """A reproducible seed for a named sub-stream of ``seed`` (e.g. ``("deck", "w")``), so that
+    fields that share the point-indexed stream domain do not share phases."""
+    text = ":".join([str(_seed(seed)), *map(str, labels)]).encode()
+    return int.from_bytes(hashlib.blake2b(text, digest_size=8).digest(), "little")
 
 
 def _seed(seed: int) -> int:
