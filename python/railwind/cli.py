@@ -2,6 +2,7 @@
 prints or writes what it returns; no physics here.
 
     railwind wind [--U 25 --V 60 --z 20 --L 25] [--out DIR]
+    railwind config [PATH]
 """
 
 from __future__ import annotations
@@ -109,6 +110,23 @@ def _print_wind_table(report) -> None:
         table.add_row(*(f"{c[key][i]:.4g}" for key, _ in columns))
     console.print(table)
     console.print(f"α0: u {s['alpha0_u']:.3f}, w {s['alpha0_w']:.3f}; spectra in m²/s³")
+
+
+@app.command()
+def config(
+    path: Annotated[
+        Path | None, typer.Argument(help="a scenario file to check and print in full")
+    ] = None,
+) -> None:
+    """Prints the default scenario (or PATH completed with its defaults) as TOML."""
+    from railwind.scenario import Scenario
+
+    try:
+        scenario = Scenario.default() if path is None else Scenario.from_toml(path)
+    except RailwindError as error:
+        console.print(f"[red]error:[/red] {error}")
+        raise typer.Exit(2) from None
+    typer.echo(scenario.to_toml(), nl=False)
 
 
 def main() -> None:
