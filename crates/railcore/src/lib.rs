@@ -12,6 +12,8 @@
 //! 2. Contact, vehicle, bridge and the implicit integrator follow in later modules.
 //! 3. [`solver`]: the [`solver::Model`] contract (`M q̈ + C q̇ + K q = f(t, q, q̇)`), the
 //!    generalized-α integrator with Newton iterations, the static solver and the eigenmodes.
+//! 4. [`vehicle`]: the multibody car (car body, bogie frames, wheelsets, suspension): its
+//!    constant `M`, `C`, `K`, nonlinear suspension forces, loads and named eigenmodes.
 //!
 //! Conventions: SI units; frequencies in Hz; one-sided PSDs with `sigma^2 = ∫ S(n) dn`;
 //! every random quantity comes from a named, seeded stream ([`rng`]) so that results do not
@@ -21,6 +23,7 @@ pub mod error;
 pub mod linalg;
 pub mod rng;
 pub mod solver;
+pub mod vehicle;
 pub mod wind;
 
 pub use error::{Error, Result};
