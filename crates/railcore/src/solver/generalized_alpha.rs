@@ -97,7 +97,9 @@ pub struct Options {
     /// the spurious high modes of stiff contact while keeping the bridge's modes
     /// [default, assumed]).
     pub params: Params,
-    /// Relative tolerance on the residual norm, against `‖M a‖ + ‖C v‖ + ‖K q‖ + ‖f‖`.
+    /// Relative tolerance: a step has converged when the residual norm is below
+    /// `abs_tol + rel_tol·(‖M a‖ + ‖C v‖ + ‖K q‖ + ‖f‖)` (intermediate-point values), or
+    /// when a Newton correction is below `rel_tol·‖q‖` (2-norms).
     pub rel_tol: f64,
     /// Absolute tolerance on the residual norm (model units, N for SI models).
     pub abs_tol: f64,
@@ -332,6 +334,13 @@ impl Run {
                 .map_err(|_| solver_error("singular Newton matrix", t1, iteration, residual))?;
             for (q, d) in self.q1.iter_mut().zip(&self.r) {
                 *q += d;
+            }
+            // A correction at round-off level of the state has converged, even where the
+            // residual's own round-off (a₁ formed from q₁ − q₀ − … over βh²) exceeds the
+            // residual tolerance, e.g. at a zero crossing of q and a.
+            if norm(&self.r) <= options.rel_tol * norm(&self.q1) {
+                self.kinematics(p, h);
+                return Ok(iteration + 1);
             }
         }
         Err(solver_error(
