@@ -14,11 +14,14 @@
 //!    generalized-α integrator with Newton iterations, the static solver and the eigenmodes.
 //! 4. [`vehicle`]: the multibody car (car body, bogie frames, wheelsets, suspension): its
 //!    constant `M`, `C`, `K`, nonlinear suspension forces, loads and named eigenmodes.
+//! 5. [`bridge`]: the multi-span box-girder bridge (3-D FE spans, modal reduction, rail and
+//!    mid-span rows, wind-load mapping) and the moving-load verification vehicles.
 //!
 //! Conventions: SI units; frequencies in Hz; one-sided PSDs with `sigma^2 = ∫ S(n) dn`;
 //! every random quantity comes from a named, seeded stream ([`rng`]) so that results do not
 //! depend on the number of threads.
 
+pub mod bridge;
 pub mod error;
 pub mod linalg;
 pub mod rng;

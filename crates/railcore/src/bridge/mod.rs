@@ -1,0 +1,19 @@
+//! The multi-span simply supported box-girder bridge (physics §12) and the simple vehicles
+//! that verify it and the integrator (issue 4).
+//!
+//! * [`girder`]: parameters with defaults and provenance.
+//! * [`fe`]: the 3-D Euler–Bernoulli FE model of one span.
+//! * [`modes`]: modal reduction, the mode table, and the rows from modal coordinates to
+//!   rail, deck and mid-span motion (and from nodal wind loads to modal forces).
+//! * [`moving`]: moving constant forces and a moving sprung mass, as [`crate::solver::Model`]s.
+//!
+//! Relies on [`crate::solver`] and [`crate::error`]; knows nothing of wind or contact.
+
+pub mod fe;
+pub mod girder;
+pub mod modes;
+pub mod moving;
+
+pub use girder::{BridgeParams, Damping, GirderParams, PierSprings, TrackLayout};
+pub use modes::{AxisRows, Bridge, ModeInfo, ModeKind, Rail, RailRows};
+pub use moving::{Contact, MovingForces, SprungMass};
