@@ -122,7 +122,7 @@ fn lateral_and_vertical_blocks_decouple() {
         }
         for m in vehicle_modes(&v, &Support::hertz(&v)).unwrap() {
             let lat = m.energy.lateral();
-            assert!(lat < 1e-10 || lat > 1.0 - 1e-10, "{}: {lat}", m.name);
+            assert!(!(1e-10..=1.0 - 1e-10).contains(&lat), "{}: {lat}", m.name);
         }
     }
 }

@@ -119,9 +119,11 @@ fn nonlinear_force_tangent_matches_finite_differences() {
         vm[j] -= h;
         let (fq_p, fq_m, fv_p, fv_m) =
             (eval(&qp, &qd), eval(&qm, &qd), eval(&q, &vp), eval(&q, &vm));
-        for i in 0..n {
-            let dq = (fq_p[i] - fq_m[i]) / (2.0 * h);
-            let dv = (fv_p[i] - fv_m[i]) / (2.0 * h);
+        let central = |p: &[f64], m: &[f64]| -> Vec<f64> {
+            p.iter().zip(m).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+        };
+        let (dqs, dvs) = (central(&fq_p, &fq_m), central(&fv_p, &fv_m));
+        for (i, (&dq, &dv)) in dqs.iter().zip(&dvs).enumerate() {
             assert!(
                 (kt[i * n + j] - dq).abs() < 1e-2,
                 "∂f{i}/∂q{j}: {} vs {dq}",

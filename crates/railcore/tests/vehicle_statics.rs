@@ -110,10 +110,10 @@ fn static_deflections_match_hand_calculation() {
             "{set:?}"
         );
         // Gravity is symmetric: no lateral, roll, yaw or pitch.
-        for i in 0..v.n_dofs() {
+        for (i, (qi, name)) in q.iter().zip(v.layout().dof_names()).enumerate() {
             let (_, m) = v.layout().dof(i).unwrap();
             if m != Motion::Vertical && m != Motion::Longitudinal {
-                assert!(q[i].abs() < 1e-12, "{}", v.layout().dof_names()[i]);
+                assert!(qi.abs() < 1e-12, "{name}");
             }
         }
     }
@@ -163,8 +163,8 @@ fn floor_acceleration_above_a_bogie_follows_the_rigid_body() {
         at(Motion::Lateral) + at(Motion::Yaw) * x - at(Motion::Roll) * dz,
         at(Motion::Vertical) - at(Motion::Pitch) * x,
     ];
-    for k in 0..3 {
-        assert!((a[k] - expected[k]).abs() < 1e-12, "{k}");
+    for (k, (got, want)) in a.iter().zip(expected).enumerate() {
+        assert!((got - want).abs() < 1e-12, "{k}");
     }
 }
 

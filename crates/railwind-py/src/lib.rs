@@ -7,6 +7,7 @@
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+mod vehicle;
 mod wind;
 
 /// railcore's errors become `ValueError`s whose message names the argument and its value.
@@ -31,6 +32,8 @@ fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
 /// The export list of `railwind._railcore`: every binding, in one place.
 #[pymodule]
 mod _railcore {
+    #[pymodule_export]
+    use crate::vehicle::{vehicle_crh3, vehicle_keys, vehicle_matrices, vehicle_modes};
     #[pymodule_export]
     use crate::wind::{
         friction_velocity, ground_spectrum, ground_variance, hold, running_cross_spectrum,

@@ -33,5 +33,5 @@ pub mod params;
 
 pub use assembly::{CarBodyLoad, GRAVITY, Vehicle};
 pub use layout::{Body, DofSet, Layout, Motion};
-pub use modes::{Support, VehicleMode, static_deflection, vehicle_modes};
+pub use modes::{Support, SupportKind, VehicleMode, modes_of, static_deflection, vehicle_modes};
 pub use params::VehicleParams;

@@ -90,6 +90,38 @@ impl Support {
     }
 }
 
+/// The named supports of [`modes_of`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SupportKind {
+    /// [`Support::free`].
+    Free,
+    /// [`Support::rigid_wheelsets`].
+    Rigid,
+    /// [`Support::hertz`].
+    Hertz,
+}
+
+/// The modes of the car of `params` with DOF set `set` on the support `kind`, with every
+/// DOF of `hold` held in addition (e.g. the bogie frames, for the car body alone).
+///
+/// Errors: those of [`Vehicle::new`] and [`vehicle_modes`].
+pub fn modes_of(
+    params: &super::params::VehicleParams,
+    set: super::layout::DofSet,
+    kind: SupportKind,
+    hold: &[Body],
+) -> Result<(Vehicle, Vec<VehicleMode>)> {
+    let v = Vehicle::new(params, set)?;
+    let mut support = match kind {
+        SupportKind::Free => Support::free(),
+        SupportKind::Rigid => Support::rigid_wheelsets(&v),
+        SupportKind::Hertz => Support::hertz(&v),
+    };
+    support.hold_bodies(&v, hold);
+    let modes = vehicle_modes(&v, &support)?;
+    Ok((v, modes))
+}
+
 /// Tangent stiffness `dN/dδ = 1.5 N^{1/3} / G` (N/m) of Zhai's simplified Hertz law
 /// `N = (δ/G)^{3/2}` at the wheel load `wheel_load` (N), with the conical-tread coefficient
 /// `G = 4.57·10⁻⁸ R^{−0.149}` m/N^{2/3` for wheel radius `radius` (m) [literature,

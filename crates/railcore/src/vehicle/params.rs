@@ -370,6 +370,41 @@ impl VehicleParams {
         }
     }
 
+    /// A complete set from `(name, value)` pairs, e.g. a configuration file flattened to
+    /// `section.field` names; every parameter must appear exactly once. Validated.
+    ///
+    /// Errors: `UnknownName` for a name that is not a parameter, `InvalidArgument` naming a
+    /// missing or repeated parameter, and those of [`Self::validate`].
+    pub fn from_pairs(pairs: &[(String, f64)]) -> Result<Self> {
+        let mut p = Self::crh3();
+        let mut seen = [false; N_KEYS];
+        let keys = Self::keys();
+        for (key, value) in pairs {
+            let at = keys
+                .iter()
+                .position(|k| k == key)
+                .ok_or_else(|| unknown(key))?;
+            if seen[at] {
+                return Err(Error::InvalidArgument {
+                    name: keys[at],
+                    value: *value,
+                    reason: "given twice",
+                });
+            }
+            seen[at] = true;
+            p.set(key, *value)?;
+        }
+        if let Some(at) = seen.iter().position(|s| !s) {
+            return Err(Error::InvalidArgument {
+                name: keys[at],
+                value: f64::NAN,
+                reason: "missing: every vehicle parameter must be given",
+            });
+        }
+        p.validate()?;
+        Ok(p)
+    }
+
     /// Checks every value against its rule, then the geometry: the bogies do not overlap
     /// (`wheelbase < bogie_centre_distance`) and the outer wheelsets lie under the car body
     /// (`(bogie_centre_distance + wheelbase)/2 ≤ length/2`).
