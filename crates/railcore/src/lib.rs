@@ -16,6 +16,7 @@
 //!    constant `M`, `C`, `K`, nonlinear suspension forces, loads and named eigenmodes.
 //! 5. [`bridge`]: the multi-span box-girder bridge (3-D FE spans, modal reduction, rail and
 //!    mid-span rows, wind-load mapping) and the moving-load verification vehicles.
+//! 6. [`track`]: German track irregularity spectra, seeded samples and measured profiles.
 //!
 //! Conventions: SI units; frequencies in Hz; one-sided PSDs with `sigma^2 = ∫ S(n) dn`;
 //! every random quantity comes from a named, seeded stream ([`rng`]) so that results do not
@@ -26,6 +27,7 @@ pub mod error;
 pub mod linalg;
 pub mod rng;
 pub mod solver;
+pub mod track;
 pub mod vehicle;
 pub mod wind;
 

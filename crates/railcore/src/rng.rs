@@ -42,6 +42,9 @@ impl Domain {
     pub const USER: Domain = Domain(0);
     /// The random phases of the points of a multi-point wind field (one unit per point).
     pub const WIND_FIELD: Domain = Domain(1);
+    /// The random phases of track irregularity profiles (one unit per component:
+    /// vertical profile, alignment, cross-level, gauge).
+    pub const TRACK_IRREGULARITY: Domain = Domain(2);
 
     /// The unit id of item `index` of this domain. Only the low 48 bits of `index` are
     /// used; no railcore workload comes near 2^48 items.
