@@ -36,6 +36,14 @@ pub enum Error {
         index: usize,
         value: f64,
     },
+    /// A profile file or point list that cannot be used (unreadable, not monotone, too
+    /// short, wheel and rail never meet); `line` 0 when no single line is to blame.
+    #[error("profile {file}, line {line}: {reason}")]
+    Profile {
+        file: String,
+        line: usize,
+        reason: String,
+    },
     /// A numerical factorization that could not be completed.
     #[error("factorization failed for {what} at frequency {frequency} Hz")]
     Factorization { what: &'static str, frequency: f64 },

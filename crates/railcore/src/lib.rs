@@ -9,7 +9,8 @@
 //!    spectra and cross-spectra relative to the running vehicle ([`wind::moving`]), and the
 //!    spectral-representation synthesis of load processes and multi-point fields
 //!    ([`wind::synthesis`]).
-//! 2. Contact, vehicle, bridge and the implicit integrator follow in later modules.
+//! 2. [`contact`]: wheel–rail profiles, contact search and tables, Hertz normal contact and
+//!    Kalker/FASTSIM creep forces; [`contact::WheelsetContact`] is the integrator's entry point.
 //! 3. [`solver`]: the [`solver::Model`] contract (`M q̈ + C q̇ + K q = f(t, q, q̇)`), the
 //!    generalized-α integrator with Newton iterations, the static solver and the eigenmodes.
 //! 4. [`vehicle`]: the multibody car (car body, bogie frames, wheelsets, suspension): its
@@ -23,6 +24,7 @@
 //! depend on the number of threads.
 
 pub mod bridge;
+pub mod contact;
 pub mod error;
 pub mod linalg;
 pub mod rng;
