@@ -86,3 +86,72 @@ def vehicle_matrices(
 def vehicle_modes(
     values: dict[str, float], dofs: int = 42, support: str = "rigid", hold: list[str] = ...
 ) -> tuple[NDArray[np.float64], list[str], NDArray[np.float64], NDArray[np.float64], list[str]]: ...
+
+# --- bridge (railcore::bridge, moving-load runs of railcore::solver) ---
+
+def bridge_modes(bridge: dict[str, object]) -> dict[str, object]: ...
+def bridge_wind_modal_forces(
+    bridge: dict[str, object],
+    drag: NDArray[np.float64],
+    lift: NDArray[np.float64],
+    moment: NDArray[np.float64],
+) -> NDArray[np.float64]: ...
+def moving_load_response(
+    bridge: dict[str, object],
+    offsets: NDArray[np.float64],
+    loads: NDArray[np.float64],
+    speed: float,
+    dt: float,
+    n_steps: int,
+    x0: float = 0.0,
+    span: int | None = None,
+    rho_inf: float = 0.8,
+    rel_tol: float = 1e-9,
+    max_iterations: int = 20,
+) -> dict[str, NDArray[np.float64]]: ...
+def sprung_mass_response(
+    bridge: dict[str, object],
+    mass: float,
+    stiffness: float,
+    speed: float,
+    dt: float,
+    n_steps: int,
+    damping: float = 0.0,
+    unsprung_mass: float | None = None,
+    contact_stiffness: float | None = None,
+    x0: float = 0.0,
+    span: int | None = None,
+    rho_inf: float = 0.8,
+    rel_tol: float = 1e-9,
+    max_iterations: int = 20,
+) -> dict[str, NDArray[np.float64]]: ...
+
+# --- track (railcore::track) ---
+
+def track_irregularities(
+    x_start: float,
+    x_end: float,
+    seed: int,
+    level: str = "low",
+    lambda_min: float = 1.0,
+    lambda_max: float = 80.0,
+    dx: float | None = None,
+    period: float = 0.0,
+) -> tuple[
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+]: ...
+def track_psd(
+    component: str, omega: NDArray[np.float64], level: str = "low"
+) -> NDArray[np.float64]: ...
+def track_evaluate(
+    x: NDArray[np.float64],
+    left_vertical: NDArray[np.float64],
+    right_vertical: NDArray[np.float64],
+    left_lateral: NDArray[np.float64],
+    right_lateral: NDArray[np.float64],
+    at: NDArray[np.float64],
+) -> list[NDArray[np.float64]]: ...

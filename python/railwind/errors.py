@@ -12,3 +12,10 @@ class ConfigError(RailwindError, ValueError):
 
 class SolverError(RailwindError, RuntimeError):
     """A time integration or equilibrium solve that failed; carries time and state."""
+
+    #: Time reached when the step failed, s (set by the Rust core).
+    time: float | None = None
+    #: Newton iterations spent on the failed step.
+    iterations: int | None = None
+    #: Last residual norm (inf if it was not finite).
+    residual: float | None = None

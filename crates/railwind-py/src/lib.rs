@@ -7,6 +7,8 @@
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+mod bridge;
+mod track;
 mod vehicle;
 mod wind;
 
@@ -32,6 +34,12 @@ fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
 /// The export list of `railwind._railcore`: every binding, in one place.
 #[pymodule]
 mod _railcore {
+    #[pymodule_export]
+    use crate::bridge::{
+        bridge_modes, bridge_wind_modal_forces, moving_load_response, sprung_mass_response,
+    };
+    #[pymodule_export]
+    use crate::track::{track_evaluate, track_irregularities, track_psd};
     #[pymodule_export]
     use crate::vehicle::{vehicle_crh3, vehicle_keys, vehicle_matrices, vehicle_modes};
     #[pymodule_export]

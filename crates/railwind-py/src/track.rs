@@ -1,0 +1,132 @@
+//! Bindings of `railcore::track`: seeded German-spectrum irregularities, their PSDs, and the
+//! evaluation of tabulated (generated or measured) rail deviations at arbitrary positions.
+
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+
+use railcore::track::{
+    Band, Component, GenerateOptions, GermanSpectrum, Irregularity, Level, generate,
+};
+
+use crate::{pick, to_py};
+
+/// Rail deviations: `(x, left_vertical, right_vertical, left_lateral, right_lateral)`.
+type Rails<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+);
+
+fn level(name: &str) -> PyResult<Level> {
+    pick("level", name, &[("low", Level::Low), ("high", Level::High)])
+}
+
+/// Seeded irregularities over `[x_start, x_end]` (m) sampled every `dx` (m).
+#[pyfunction]
+#[pyo3(signature = (x_start, x_end, seed, level="low", lambda_min=1.0, lambda_max=80.0, dx=None, period=0.0))]
+#[allow(clippy::too_many_arguments)]
+pub fn track_irregularities<'py>(
+    py: Python<'py>,
+    x_start: f64,
+    x_end: f64,
+    seed: u64,
+    level: &str,
+    lambda_min: f64,
+    lambda_max: f64,
+    dx: Option<f64>,
+    period: f64,
+) -> PyResult<Rails<'py>> {
+    let mut o = GenerateOptions::new(x_start, x_end, seed);
+    o.spectrum = GermanSpectrum::new(self::level(level)?);
+    o.band = Band {
+        lambda_min,
+        lambda_max,
+    };
+    o.dx = dx.unwrap_or(lambda_min / 16.0);
+    o.period = period;
+    let irr = py.detach(|| generate(&o)).map_err(to_py)?;
+    let [lv, rv, ll, rl] = irr.samples().clone();
+    Ok((
+        irr.x().to_vec().into_pyarray(py),
+        lv.into_pyarray(py),
+        rv.into_pyarray(py),
+        ll.into_pyarray(py),
+        rl.into_pyarray(py),
+    ))
+}
+
+/// One-sided spatial PSD (m²/(rad/m); rad²/(rad/m) for cross-level) of `component` at
+/// `omega` (rad/m).
+#[pyfunction]
+#[pyo3(signature = (component, omega, level="low"))]
+pub fn track_psd<'py>(
+    py: Python<'py>,
+    component: &str,
+    omega: PyReadonlyArray1<'py, f64>,
+    level: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let c = pick(
+        "component",
+        component,
+        &[
+            ("vertical", Component::Vertical),
+            ("alignment", Component::Alignment),
+            ("cross_level", Component::CrossLevel),
+            ("gauge", Component::Gauge),
+        ],
+    )?;
+    let s = GermanSpectrum::new(self::level(level)?);
+    let omega = omega.as_slice()?;
+    let out: Vec<f64> = py.detach(|| omega.iter().map(|&w| s.psd(c, w)).collect());
+    Ok(out.into_pyarray(py))
+}
+
+/// Evaluates tabulated deviations at `at` (m): `(left_vertical, right_vertical,
+/// left_lateral, right_lateral)` and their x-derivatives, eight arrays; zero outside.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+#[allow(clippy::type_complexity)]
+pub fn track_evaluate<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArray1<'py, f64>,
+    left_vertical: PyReadonlyArray1<'py, f64>,
+    right_vertical: PyReadonlyArray1<'py, f64>,
+    left_lateral: PyReadonlyArray1<'py, f64>,
+    right_lateral: PyReadonlyArray1<'py, f64>,
+    at: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Vec<Bound<'py, PyArray1<f64>>>> {
+    let arrays = [
+        x.as_slice()?.to_vec(),
+        left_vertical.as_slice()?.to_vec(),
+        right_vertical.as_slice()?.to_vec(),
+        left_lateral.as_slice()?.to_vec(),
+        right_lateral.as_slice()?.to_vec(),
+    ];
+    let at = at.as_slice()?;
+    let cols = py
+        .detach(|| -> railcore::Result<Vec<Vec<f64>>> {
+            let [x, lv, rv, ll, rl] = arrays;
+            let irr = Irregularity::from_samples(x, lv, rv, ll, rl)?;
+            let mut cols = vec![Vec::with_capacity(at.len()); 8];
+            for &xq in at {
+                let (l, r) = (irr.at(xq, true), irr.at(xq, false));
+                for (c, v) in cols.iter_mut().zip([
+                    l.vertical,
+                    r.vertical,
+                    l.lateral,
+                    r.lateral,
+                    l.d_vertical,
+                    r.d_vertical,
+                    l.d_lateral,
+                    r.d_lateral,
+                ]) {
+                    c.push(v);
+                }
+            }
+            Ok(cols)
+        })
+        .map_err(to_py)?;
+    Ok(cols.into_iter().map(|c| c.into_pyarray(py)).collect())
+}

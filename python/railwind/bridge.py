@@ -1,0 +1,332 @@
+"""The multi-span simply supported box-girder bridge (physics §12) and moving-load runs.
+
+Owns :class:`Bridge` (parameters with defaults from ``data/bridges/default.toml``, each with
+its provenance), :meth:`Bridge.modes` (frequencies, mode types and shapes from the Rust FE
+model's generalized eigen-solve) and the verification runs :func:`moving_load_response`
+(constant axle loads) and :func:`moving_sprung_mass_response` — thin conveniences over the
+general simulation: the same ``Model`` contract and generalized-α integrator in railcore.
+May touch :mod:`railwind._railcore` and :mod:`railwind._checks` only.
+
+>>> import railwind.bridge
+>>> b = railwind.bridge.Bridge(spans=1, span_length=32.0, E=3.45e10, I_vertical=10.947,
+...                            mass_per_length=3.2e4, damping_ratio=0.0)
+>>> f1 = b.modes().frequency_hz[0]          # ≈ 5.27 Hz, vertical bending
+>>> r = railwind.bridge.moving_load_response(b, loads=[1.7e5], speed=60.0, dt=1e-3,
+...                                          duration=1.0)
+>>> r["midspan_vertical_disp"].min()        # m, downward negative
+
+Units: SI throughout (m, s, kg, N, Pa); frequencies in Hz. Axes: x along the track, y to
+the left, z up; the loaded track's centre is ``track_offset`` to the left of the girder axis.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import asdict, dataclass, fields, replace
+from functools import cache
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from railwind import _railcore
+from railwind._checks import finite_array, native, positive
+from railwind.errors import ConfigError
+
+#: Standard gravity for the second-stage dead load's mass, m/s² [standard].
+GRAVITY = 9.81
+
+
+@cache
+def defaults() -> dict[str, dict[str, Any]]:
+    """The entries of ``data/bridges/default.toml``: ``{name: {"value", "provenance", …}}``."""
+    ref = resources.files("railwind") / "data" / "bridges" / "default.toml"
+    return tomllib.loads(ref.read_text(encoding="utf-8"))
+
+
+def _default(name: str) -> Any:
+    return defaults()[name]["value"]
+
+
+def _derived() -> dict[str, float]:
+    """mass_per_length, polar_mass_per_length and G derived from the TOML defaults."""
+    dead_mass = _default("second_stage_dead_load") / GRAVITY
+    rho = _default("density")
+    return {
+        "mass_per_length": rho * _default("area") + dead_mass,
+        "polar_mass_per_length": rho * (_default("I_vertical") + _default("I_lateral"))
+        + dead_mass * _default("deck_width") ** 2 / 12.0,
+        "G": _default("E") / (2.0 * (1.0 + _default("poisson"))),
+    }
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Natural modes of the bridge, one entry per modal coordinate (spans × modes per span)."""
+
+    frequency_hz: NDArray[np.float64]
+    """Natural frequencies, Hz (ascending within each span)."""
+    kind: list[str]
+    """``"vertical"``, ``"lateral"`` or ``"torsion"``."""
+    half_waves: list[int]
+    span: list[int]
+    damping_ratio: NDArray[np.float64]
+    x: NDArray[np.float64]
+    """FE node positions along one span, m."""
+    shapes: NDArray[np.float64]
+    """Mass-normalized shapes of one span's modes at the nodes: (nodes, 3, p) with the lateral
+    (m), vertical (m) displacement and twist (rad) per unit modal coordinate."""
+
+    def table(self, span: int = 0) -> list[dict[str, Any]]:
+        """The mode table of one span: mode number, frequency (Hz), type, half-waves, ζ."""
+        return [
+            {
+                "mode": i + 1,
+                "frequency_hz": float(self.frequency_hz[j]),
+                "type": f"{self.kind[j]} {'bending' if self.kind[j] != 'torsion' else ''}".strip(),
+                "half_waves": self.half_waves[j],
+                "damping_ratio": float(self.damping_ratio[j]),
+            }
+            for i, j in enumerate(k for k, s in enumerate(self.span) if s == span)
+        ]
+
+
+@dataclass(frozen=True)
+class Bridge:
+    """N equal simply supported spans of a box girder, each a 3-D Euler–Bernoulli FE beam
+    (vertical and lateral bending, torsion), pinned bearings with torsion restrained, reduced
+    to its modes up to ``cutoff_hz``. ``None`` means the default of
+    ``data/bridges/default.toml`` (see :func:`defaults` for each value's provenance)."""
+
+    spans: int | None = None
+    span_length: float | None = None
+    """Span between bearings, m."""
+    elements_per_span: int | None = None
+    E: float | None = None
+    """Young's modulus, Pa."""
+    G: float | None = None
+    """Shear modulus, Pa (default E / 2(1 + ν), ν = 0.2)."""
+    I_vertical: float | None = None
+    """m⁴, vertical bending."""
+    I_lateral: float | None = None
+    """m⁴, lateral bending."""
+    J_torsion: float | None = None
+    """m⁴, Saint-Venant torsion constant."""
+    mass_per_length: float | None = None
+    """kg/m including the second-stage dead load (default ρA + 120 kN/m ÷ g)."""
+    polar_mass_per_length: float | None = None
+    """kg·m²/m, mass moment of inertia about the axis."""
+    damping_ratio: float | None = None
+    """Modal damping ratio (default 0.02), or Rayleigh's ζ with ``rayleigh_frequencies``."""
+    rayleigh_frequencies: tuple[float, float] | None = None
+    """Hz; when set, Rayleigh damping with ratio ``damping_ratio`` at these two frequencies."""
+    pier_stiffness: tuple[float, float] | None = None
+    """(vertical, lateral) spring under each bearing line, N/m; None: rigid bearings."""
+    cutoff_hz: float | None = None
+    track_offset: float | None = None
+    """Lateral position of the loaded track's centre, m (+ = left)."""
+    rail_half_spacing: float | None = None
+    rail_height: float | None = None
+    """Rail head above the girder's centroid, m."""
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if value is None:
+                continue
+            if f.name in ("rayleigh_frequencies", "pier_stiffness"):
+                pair = tuple(value)
+                if len(pair) != 2:
+                    raise ConfigError(f"{f.name} must be a pair of numbers, got {value!r}")
+                names = (
+                    ("f1", "f2") if f.name == "rayleigh_frequencies" else ("vertical", "lateral")
+                )
+                pair = tuple(positive(f"{f.name}.{n}", v) for n, v in zip(names, pair, strict=True))
+                object.__setattr__(self, f.name, pair)
+            elif f.name in ("spans", "elements_per_span"):
+                if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                    raise ConfigError(f"{f.name} must be an integer >= 1, got {value!r}")
+            elif f.name in ("damping_ratio", "track_offset", "rail_height"):
+                v = float(value)
+                if not math.isfinite(v) or (f.name == "damping_ratio" and v < 0.0):
+                    raise ConfigError(
+                        f"{f.name} must be finite (and >= 0 for ratios), got {value!r}"
+                    )
+                object.__setattr__(self, f.name, v)
+            else:
+                object.__setattr__(self, f.name, positive(f.name, value))
+
+    @classmethod
+    def from_config(cls, config: dict[str, Any] | str | Path) -> Bridge:
+        """From a dict of the keyword names, or a TOML file with those keys (plain values, or
+        tables with a ``value`` entry as in ``default.toml``)."""
+        if isinstance(config, str | Path):
+            try:
+                config = tomllib.loads(Path(config).read_text(encoding="utf-8"))
+            except (OSError, tomllib.TOMLDecodeError) as error:
+                raise ConfigError(f"bridge config {str(config)!r}: {error}") from None
+        names = {f.name for f in fields(cls)}
+        unknown = sorted(set(config) - names)
+        if unknown:
+            raise ConfigError(f"unknown bridge parameter(s) {unknown}; expected {sorted(names)}")
+        values = {k: (v["value"] if isinstance(v, dict) else v) for k, v in config.items()}
+        return cls(**values)
+
+    def resolved(self) -> dict[str, Any]:
+        """Every parameter with the defaults filled in (the dict passed to railcore)."""
+        derived = _derived()
+        out: dict[str, Any] = {}
+        for name, value in asdict(self).items():
+            if value is None and name in derived:
+                value = derived[name]
+            elif value is None and name in defaults():
+                value = _default(name)
+            out[name] = value
+        return out
+
+    def with_(self, **changes: Any) -> Bridge:
+        """A copy with some parameters changed."""
+        return replace(self, **changes)
+
+    def modes(self) -> Modes:
+        """Natural frequencies, types and mass-normalized shapes (generalized eigen-solve of
+        the FE model of one span, modes up to ``cutoff_hz``, replicated over the spans)."""
+        d = native(_railcore.bridge_modes, self.resolved())
+        return Modes(
+            frequency_hz=d["frequency_hz"],
+            kind=list(d["kind"]),
+            half_waves=list(d["half_waves"]),
+            span=list(d["span"]),
+            damping_ratio=d["damping_ratio"],
+            x=d["x"],
+            shapes=d["shapes"],
+        )
+
+    def deck_nodes(self) -> NDArray[np.float64]:
+        """Distinct deck-node positions along the line, m (where wind loads are applied)."""
+        return native(_railcore.bridge_modes, self.resolved())["deck_nodes"]
+
+    def wind_modal_forces(
+        self, drag: ArrayLike, lift: ArrayLike, moment: ArrayLike
+    ) -> NDArray[np.float64]:
+        """Modal forces of wind loads per unit length at the deck nodes: drag (N/m, +y), lift
+        (N/m, +z), moment (N·m/m about +x), lumped over each node's tributary length."""
+        return native(
+            _railcore.bridge_wind_modal_forces,
+            self.resolved(),
+            finite_array("drag", drag),
+            finite_array("lift", lift),
+            finite_array("moment", moment),
+        )
+
+
+def _steps(dt: float, duration: float) -> int:
+    return max(1, round(positive("duration", duration) / positive("dt", dt)))
+
+
+def _integrator(rho_inf: float, rel_tol: float, max_iterations: int) -> dict[str, Any]:
+    rho = float(rho_inf)
+    if not (0.0 <= rho <= 1.0):
+        raise ConfigError(f"rho_inf must be in [0, 1], got {rho_inf!r}")
+    if int(max_iterations) < 1:
+        raise ConfigError(f"max_iterations must be >= 1, got {max_iterations!r}")
+    return {
+        "rho_inf": rho,
+        "rel_tol": positive("rel_tol", rel_tol),
+        "max_iterations": int(max_iterations),
+    }
+
+
+def moving_load_response(
+    bridge: Bridge,
+    *,
+    loads: ArrayLike,
+    speed: float,
+    dt: float,
+    duration: float,
+    axle_offsets: ArrayLike | None = None,
+    x0: float = 0.0,
+    span: int | None = None,
+    rho_inf: float = 0.8,
+    rel_tol: float = 1e-9,
+    max_iterations: int = 20,
+) -> dict[str, NDArray[np.float64]]:
+    """Response of ``bridge`` to constant axle loads crossing it.
+
+    ``loads``: downward axle forces, N; ``axle_offsets``: each axle's distance behind the
+    first, m (default 0 for a single load); ``speed`` m/s; the first axle is at ``x0`` (m from
+    the bridge start) at t = 0; ``dt`` and ``duration`` in s. Generalized-α with ``rho_inf``.
+
+    Returns ``time`` (s) and the mid-span channels of ``span`` (default: the middle span):
+    ``midspan_vertical_disp`` (m, up), ``midspan_vertical_acc`` (m/s²),
+    ``midspan_lateral_disp`` (m). Raises :class:`~railwind.ConfigError` on bad input and
+    :class:`~railwind.SolverError` if the integration fails.
+    """
+    p = finite_array("loads", np.atleast_1d(np.asarray(loads, dtype=np.float64)))
+    if axle_offsets is None:
+        if p.size != 1:
+            raise ConfigError(f"axle_offsets is required with {p.size} loads")
+        offsets = np.zeros(1)
+    else:
+        offsets = finite_array("axle_offsets", np.atleast_1d(axle_offsets), non_negative=True)
+        if offsets.shape != p.shape:
+            raise ConfigError(f"axle_offsets has shape {offsets.shape}, loads {p.shape}")
+    return native(
+        _railcore.moving_load_response,
+        bridge.resolved(),
+        offsets.ravel(),
+        p.ravel(),
+        positive("speed", speed),
+        positive("dt", dt),
+        _steps(dt, duration),
+        x0=float(x0),
+        span=span,
+        **_integrator(rho_inf, rel_tol, max_iterations),
+    )
+
+
+def moving_sprung_mass_response(
+    bridge: Bridge,
+    *,
+    mass: float,
+    stiffness: float,
+    speed: float,
+    dt: float,
+    duration: float,
+    damping: float = 0.0,
+    unsprung_mass: float | None = None,
+    contact_stiffness: float | None = None,
+    x0: float = 0.0,
+    span: int | None = None,
+    rho_inf: float = 0.8,
+    rel_tol: float = 1e-9,
+    max_iterations: int = 20,
+) -> dict[str, NDArray[np.float64]]:
+    """Response to a sprung mass (``mass`` kg on ``stiffness`` N/m and ``damping`` N·s/m)
+    crossing ``bridge`` at ``speed`` (m/s), starting from static equilibrium. With
+    ``unsprung_mass`` (kg) the suspension rests on a wheel with a linear contact spring
+    ``contact_stiffness`` (N/m); without, directly on the rail.
+
+    Returns the channels of :func:`moving_load_response` plus ``vehicle_disp`` (m, of the
+    sprung mass from the unloaded spring) and ``vehicle_acc`` (m/s²).
+    """
+    return native(
+        _railcore.sprung_mass_response,
+        bridge.resolved(),
+        positive("mass", mass),
+        positive("stiffness", stiffness),
+        positive("speed", speed),
+        positive("dt", dt),
+        _steps(dt, duration),
+        damping=float(damping),
+        unsprung_mass=None if unsprung_mass is None else positive("unsprung_mass", unsprung_mass),
+        contact_stiffness=None
+        if contact_stiffness is None
+        else positive("contact_stiffness", contact_stiffness),
+        x0=float(x0),
+        span=span,
+        **_integrator(rho_inf, rel_tol, max_iterations),
+    )

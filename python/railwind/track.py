@@ -1,0 +1,139 @@
+"""Track irregularities (physics §13): seeded samples of the German low- and high-interference
+spectra over a configurable wavelength band, measured profiles from CSV files, and their
+evaluation (value and x-derivative, per rail) anywhere along the track.
+
+Owns :func:`irregularities`, :func:`read_csv`, :func:`psd` and :class:`Irregularity`. May
+touch :mod:`railwind._railcore` and :mod:`railwind._checks` only. The rails also follow the
+bridge deck (:mod:`railwind.bridge`); off the bridge the approach track is rigid.
+
+>>> import railwind.track
+>>> irr = railwind.track.irregularities(-100.0, 500.0, seed=1, level="low")
+>>> at = irr.at([0.0, 10.0])          # dict of arrays: left_vertical, d_left_vertical, …
+
+Units: x in m, deviations in m (vertical up, lateral to the left, +y), derivatives in m/m;
+spatial frequencies Ω in rad/m, one-sided PSDs in m²/(rad/m). At speed V the rail's
+velocity is V·d/dx.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from railwind import _railcore
+from railwind._checks import choice, finite_array, native, positive
+from railwind.errors import ConfigError
+
+LEVELS = ("low", "high")
+COMPONENTS = ("vertical", "alignment", "cross_level", "gauge")
+RAILS = ("left_vertical", "right_vertical", "left_lateral", "right_lateral")
+
+#: Default wavelength band, m [default, assumed; physics §13: the paper's band is unknown].
+DEFAULT_BAND = (1.0, 80.0)
+
+
+@dataclass(frozen=True)
+class Irregularity:
+    """Rail deviations tabulated along the track (generated or measured)."""
+
+    x: NDArray[np.float64]
+    """Positions, m, strictly increasing."""
+    left_vertical: NDArray[np.float64]
+    right_vertical: NDArray[np.float64]
+    left_lateral: NDArray[np.float64]
+    right_lateral: NDArray[np.float64]
+
+    def at(self, x: ArrayLike) -> dict[str, NDArray[np.float64]]:
+        """Deviations and x-derivatives at ``x`` (m): keys ``left_vertical``, … and
+        ``d_left_vertical``, … (piecewise-cubic interpolation; zero outside the table)."""
+        xq = finite_array("x", x)
+        cols = native(
+            _railcore.track_evaluate,
+            self.x,
+            self.left_vertical,
+            self.right_vertical,
+            self.left_lateral,
+            self.right_lateral,
+            xq.ravel(),
+        )
+        names = [*RAILS, *(f"d_{r}" for r in RAILS)]
+        return {n: c.reshape(xq.shape) for n, c in zip(names, cols, strict=True)}
+
+    def components(self, b: float = 0.75) -> dict[str, NDArray[np.float64]]:
+        """The four components: vertical profile and alignment (rail means, m), cross-level
+        (height difference / 2b, rad) and gauge (lateral difference, m); ``b`` in m."""
+        return {
+            "vertical": 0.5 * (self.left_vertical + self.right_vertical),
+            "alignment": 0.5 * (self.left_lateral + self.right_lateral),
+            "cross_level": (self.left_vertical - self.right_vertical) / (2.0 * b),
+            "gauge": self.left_lateral - self.right_lateral,
+        }
+
+
+def irregularities(
+    x_start: float,
+    x_end: float,
+    *,
+    seed: int,
+    level: str = "low",
+    lambda_min: float = DEFAULT_BAND[0],
+    lambda_max: float = DEFAULT_BAND[1],
+    dx: float | None = None,
+    period: float | None = None,
+) -> Irregularity:
+    """A seeded sample of the German ``level`` ("low"/"high") spectra over [x_start, x_end]
+    (m), wavelengths ``lambda_min``–``lambda_max`` (m), sampled every ``dx`` (default
+    λ_min/16). ``period`` (m, default twice the stretch) is the repeat length of the sum of
+    cosines. The same seed always gives the same track."""
+    choice("level", level, LEVELS)
+    if not isinstance(seed, int) or seed < 0:
+        raise ConfigError(f"seed must be an integer >= 0, got {seed!r}")
+    x = native(
+        _railcore.track_irregularities,
+        float(x_start),
+        float(x_end),
+        seed,
+        level=level,
+        lambda_min=positive("lambda_min", lambda_min),
+        lambda_max=positive("lambda_max", lambda_max),
+        dx=None if dx is None else positive("dx", dx),
+        period=0.0 if period is None else positive("period", period),
+    )
+    return Irregularity(*x)
+
+
+def read_csv(path: str | Path) -> Irregularity:
+    """A measured profile: a CSV file with a header line and the columns ``x`` (m, strictly
+    increasing), ``left_vertical``, ``right_vertical``, ``left_lateral``, ``right_lateral``
+    (m). Raises :class:`~railwind.ConfigError` naming the column and row of a bad value."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            header = [h.strip() for h in f.readline().split(",")]
+            data = np.loadtxt(f, delimiter=",", ndmin=2)
+    except (OSError, ValueError) as error:
+        raise ConfigError(f"irregularity file {str(path)!r}: {error}") from None
+    expected = ["x", *RAILS]
+    if header != expected:
+        raise ConfigError(f"irregularity file {str(path)!r}: header {header}, expected {expected}")
+    if data.shape[1] != 5:
+        raise ConfigError(f"irregularity file {str(path)!r}: {data.shape[1]} columns, expected 5")
+    cols = [np.ascontiguousarray(data[:, i]) for i in range(5)]
+    try:
+        # railcore validates: finite values, strictly increasing x (names the column).
+        native(_railcore.track_evaluate, *cols, np.zeros(1))
+    except ConfigError as error:
+        raise ConfigError(f"irregularity file {str(path)!r}: {error}") from None
+    return Irregularity(*cols)
+
+
+def psd(component: str, omega: ArrayLike, *, level: str = "low") -> NDArray[np.float64]:
+    """One-sided spatial PSD of ``component`` (``"vertical"``, ``"alignment"``,
+    ``"cross_level"``, ``"gauge"``) at ``omega`` (rad/m): m²/(rad/m), rad²/(rad/m) for
+    cross-level."""
+    choice("component", component, COMPONENTS)
+    choice("level", level, LEVELS)
+    w = finite_array("omega", omega, non_negative=True)
+    return native(_railcore.track_psd, component, w.ravel(), level).reshape(w.shape)
