@@ -155,3 +155,48 @@ def track_evaluate(
     right_lateral: NDArray[np.float64],
     at: NDArray[np.float64],
 ) -> list[NDArray[np.float64]]: ...
+
+# --- contact (crates/railwind-py/src/contact.rs) ---
+
+ProfileData = tuple[str, NDArray[np.float64], NDArray[np.float64], float, str]
+
+def profile_read(
+    path: str,
+    kind: str | None = None,
+    scale: float = 1e-3,
+    z_up: bool = False,
+    mirror_y: bool = False,
+    inclination: float = 0.0,
+) -> ProfileData: ...
+def profile_builtin(name: str) -> ProfileData: ...
+def hertz(
+    n: float, a_curv: float, b_curv: float, e: float, nu: float
+) -> tuple[float, float, float, float]: ...
+def kalker_coefficients(a_over_b: float, nu: float) -> tuple[float, float, float]: ...
+def creep_forces(
+    a: float,
+    b: float,
+    n: float,
+    xi_x: float,
+    xi_y: float,
+    spin: float,
+    mu: float,
+    e: float,
+    nu: float,
+    law: str,
+    grid: int = 40,
+) -> tuple[float, float, float]: ...
+def geometry_sweep(
+    wheel_left: ProfileData,
+    wheel_right: ProfileData,
+    rail: ProfileData,
+    y: NDArray[np.float64],
+    roll: float | None,
+    gauge: float,
+    gauge_depth: float,
+    inclination: float,
+    flange_back_distance: float,
+    flange_back_position: float,
+    r0_left: float,
+    r0_right: float,
+) -> dict[str, NDArray[np.float64]]: ...

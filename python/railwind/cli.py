@@ -2,6 +2,7 @@
 prints or writes what it returns; no physics here.
 
     railwind wind [--U 25 --V 60 --z 20 --L 25] [--out DIR]
+    railwind contact [--wheel s1002|lma|FILE] [--rail uic60|60n|FILE] [--out DIR]
     railwind config [PATH]
 """
 
@@ -127,6 +128,43 @@ def config(
         console.print(f"[red]error:[/red] {error}")
         raise typer.Exit(2) from None
     typer.echo(scenario.to_toml(), nl=False)
+
+
+@app.command()
+def contact(
+    wheel: Annotated[str, typer.Option(help="s1002, lma, or a profile file")] = "s1002",
+    rail: Annotated[str, typer.Option(help="uic60, 60n, or a profile file")] = "uic60",
+    gauge: Annotated[float, typer.Option(help="track gauge, m")] = 1.435,
+    inclination: Annotated[float, typer.Option(help="rail inclination (tan)")] = 1 / 40,
+    flange_back: Annotated[float, typer.Option(help="flange-back distance, m")] = 1.360,
+    r0: Annotated[float, typer.Option(help="nominal rolling radius, m")] = 0.46,
+    rolled: Annotated[bool, typer.Option(help="roll the wheelset until both wheels touch")] = True,
+    out: Annotated[Path, typer.Option(help="output folder")] = Path("railwind-out/contact"),
+) -> None:
+    """Contact geometry of a wheel/rail pair: contact points, Δr, contact angle, conicity.
+
+    Writes ``geometry.csv``, ``summary.json`` and ``geometry.png``.
+    """
+    from railwind.contact.report import run
+
+    out = _writable(out)
+    try:
+        summary = run(
+            wheel,
+            rail,
+            out,
+            rolled=rolled,
+            gauge=gauge,
+            inclination=inclination,
+            flange_back_distance=flange_back,
+            r0=r0,
+        )
+    except RailwindError as error:
+        console.print(f"[red]error:[/red] {error}")
+        raise typer.Exit(2) from None
+    for amplitude, value in summary["equivalent_conicity"].items():
+        console.print(f"tan γe({amplitude}) = {value:.4f}")
+    console.print(f"wrote geometry.csv, summary.json, geometry.png to {out}")
 
 
 def main() -> None:

@@ -8,6 +8,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 mod bridge;
+mod contact;
 mod track;
 mod vehicle;
 mod wind;
@@ -37,6 +38,10 @@ mod _railcore {
     #[pymodule_export]
     use crate::bridge::{
         bridge_modes, bridge_wind_modal_forces, moving_load_response, sprung_mass_response,
+    };
+    #[pymodule_export]
+    use crate::contact::{
+        creep_forces, geometry_sweep, hertz, kalker_coefficients, profile_builtin, profile_read,
     };
     #[pymodule_export]
     use crate::track::{track_evaluate, track_irregularities, track_psd};

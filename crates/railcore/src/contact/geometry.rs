@@ -91,3 +91,19 @@ pub fn rigid(left: &SidePair, right: &SidePair, y: f64, roll: Option<f64>) -> Re
     }
     Ok(c)
 }
+
+/// Rigid contact at each shift of `y` (m) for a wheelset with wheels `left` and `right`
+/// (profiles; their placements may differ, e.g. in r0) on two `rail`s: the whole sweep the
+/// engineers' plots and the conicity are made of.
+pub fn sweep(
+    left: (&super::Profile, &super::search::Placement),
+    right: (&super::Profile, &super::search::Placement),
+    rail: &super::Profile,
+    y: &[f64],
+    roll: Option<f64>,
+) -> Result<Vec<RigidContact>> {
+    crate::error::all_finite("y", y)?;
+    let left = SidePair::new(left.0, rail, left.1)?;
+    let right = SidePair::new(right.0, rail, right.1)?;
+    y.iter().map(|&yy| rigid(&left, &right, yy, roll)).collect()
+}

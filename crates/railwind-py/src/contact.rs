@@ -1,0 +1,261 @@
+//! Bindings of `railcore::contact`: profile readers and generators, Hertz, Kalker
+//! coefficients, creep forces, the rigid geometry sweep, and the wheelset contact.
+
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use railcore::contact::fastsim::{FastsimGrid, fastsim};
+use railcore::contact::kalker::{Creepages, coefficients, linear, shen_hedrick_elkins};
+use railcore::contact::profile::{Profile, ProfileKind, TextOptions};
+use railcore::contact::search::Placement;
+
+use crate::{pick, to_py};
+
+/// A profile as plain data: (kind, y, z, inclination, name), SI units, canonical orientation.
+type ProfileData<'py> = (
+    String,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    f64,
+    String,
+);
+
+fn export(py: Python<'_>, p: Profile) -> ProfileData<'_> {
+    let kind = match p.kind {
+        ProfileKind::Wheel => "wheel",
+        ProfileKind::Rail => "rail",
+    };
+    (
+        kind.to_string(),
+        p.y.into_pyarray(py),
+        p.z.into_pyarray(py),
+        p.inclination,
+        p.name,
+    )
+}
+
+fn import(
+    kind: &str,
+    y: &PyReadonlyArray1<f64>,
+    z: &PyReadonlyArray1<f64>,
+    inclination: f64,
+    name: &str,
+) -> PyResult<Profile> {
+    let kind: ProfileKind = kind.parse().map_err(to_py)?;
+    Profile::new(
+        kind,
+        y.as_slice()?.to_vec(),
+        z.as_slice()?.to_vec(),
+        inclination,
+        name,
+        None,
+    )
+    .map_err(to_py)
+}
+
+/// Reads a profile file (SIMPACK `.prw/.prr`, or two columns with `kind`).
+#[pyfunction]
+#[pyo3(signature = (path, kind=None, scale=1e-3, z_up=false, mirror_y=false, inclination=0.0))]
+pub fn profile_read<'py>(
+    py: Python<'py>,
+    path: std::path::PathBuf,
+    kind: Option<&str>,
+    scale: f64,
+    z_up: bool,
+    mirror_y: bool,
+    inclination: f64,
+) -> PyResult<ProfileData<'py>> {
+    let options = kind
+        .map(|k| -> PyResult<TextOptions> {
+            Ok(TextOptions {
+                kind: k.parse().map_err(to_py)?,
+                scale,
+                z_up,
+                mirror_y,
+                inclination,
+            })
+        })
+        .transpose()?;
+    let options = options.or((inclination != 0.0).then_some(TextOptions {
+        kind: ProfileKind::Rail,
+        scale,
+        z_up,
+        mirror_y,
+        inclination,
+    }));
+    let p = py.detach(|| Profile::read(&path, options)).map_err(to_py)?;
+    Ok(export(py, p))
+}
+
+/// A built-in analytic profile: "lma" or "rail_60n".
+#[pyfunction]
+pub fn profile_builtin<'py>(py: Python<'py>, name: &str) -> PyResult<ProfileData<'py>> {
+    let make: fn() -> railcore::Result<Profile> = pick(
+        "built-in profile",
+        name,
+        &[
+            ("lma", Profile::lma as fn() -> _),
+            ("rail_60n", Profile::rail_60n),
+        ],
+    )?;
+    Ok(export(py, make().map_err(to_py)?))
+}
+
+/// Hertz contact: (a, b, p0, approach) in m, m, Pa, m.
+#[pyfunction]
+pub fn hertz(n: f64, a_curv: f64, b_curv: f64, e: f64, nu: f64) -> PyResult<(f64, f64, f64, f64)> {
+    let c = railcore::contact::hertz::hertz(n, a_curv, b_curv, e, nu).map_err(to_py)?;
+    Ok((c.a, c.b, c.p0, c.approach))
+}
+
+/// Kalker's (C11, C22, C23) at a/b and ν.
+#[pyfunction]
+pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> PyResult<(f64, f64, f64)> {
+    let c = coefficients(a_over_b, nu).map_err(to_py)?;
+    Ok((c.c11, c.c22, c.c23))
+}
+
+/// Creep forces on the wheel (fx, fy, mz) of one Hertz contact, N and N·m.
+#[pyfunction]
+#[pyo3(signature = (a, b, n, xi_x, xi_y, spin, mu, e, nu, law, grid=40))]
+#[allow(clippy::too_many_arguments)]
+pub fn creep_forces(
+    a: f64,
+    b: f64,
+    n: f64,
+    xi_x: f64,
+    xi_y: f64,
+    spin: f64,
+    mu: f64,
+    e: f64,
+    nu: f64,
+    law: &str,
+    grid: usize,
+) -> PyResult<(f64, f64, f64)> {
+    #[derive(Clone, Copy)]
+    enum Law {
+        Linear,
+        She,
+        Fastsim,
+    }
+    let law = pick(
+        "creep law",
+        law,
+        &[
+            ("linear", Law::Linear),
+            ("shen_hedrick_elkins", Law::She),
+            ("fastsim", Law::Fastsim),
+        ],
+    )?;
+    let check = |name: &'static str, v: f64| railcore::error::positive(name, v).map_err(to_py);
+    let (a, b, e) = (check("a", a)?, check("b", b)?, check("E", e)?);
+    railcore::error::non_negative("N", n).map_err(to_py)?;
+    railcore::error::non_negative("mu", mu).map_err(to_py)?;
+    railcore::error::all_finite("creepages", &[xi_x, xi_y, spin]).map_err(to_py)?;
+    let k = coefficients(a / b, nu).map_err(to_py)?;
+    let g = e / (2.0 * (1.0 + nu));
+    let s = Creepages { xi_x, xi_y, spin };
+    let f = match law {
+        Law::Linear => linear(&k, g, a, b, &s),
+        Law::She => shen_hedrick_elkins(&linear(&k, g, a, b, &s), mu * n),
+        Law::Fastsim => fastsim(
+            &k,
+            g,
+            a,
+            b,
+            n,
+            mu,
+            &s,
+            FastsimGrid {
+                strips: grid.max(2),
+                cells: grid.max(2),
+            },
+        ),
+    };
+    Ok((f.fx, f.fy, f.mz))
+}
+
+/// Rigid geometry sweep over `y` (m): a dict of arrays per wheel.
+#[pyfunction]
+#[pyo3(signature = (wheel_left, wheel_right, rail, y, roll, gauge, gauge_depth, inclination, flange_back_distance, flange_back_position, r0_left, r0_right))]
+#[allow(clippy::too_many_arguments)]
+pub fn geometry_sweep<'py>(
+    py: Python<'py>,
+    wheel_left: (
+        String,
+        PyReadonlyArray1<'py, f64>,
+        PyReadonlyArray1<'py, f64>,
+        f64,
+        String,
+    ),
+    wheel_right: (
+        String,
+        PyReadonlyArray1<'py, f64>,
+        PyReadonlyArray1<'py, f64>,
+        f64,
+        String,
+    ),
+    rail: (
+        String,
+        PyReadonlyArray1<'py, f64>,
+        PyReadonlyArray1<'py, f64>,
+        f64,
+        String,
+    ),
+    y: PyReadonlyArray1<'py, f64>,
+    roll: Option<f64>,
+    gauge: f64,
+    gauge_depth: f64,
+    inclination: f64,
+    flange_back_distance: f64,
+    flange_back_position: f64,
+    r0_left: f64,
+    r0_right: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let as_profile = |p: &(
+        String,
+        PyReadonlyArray1<'py, f64>,
+        PyReadonlyArray1<'py, f64>,
+        f64,
+        String,
+    )| import(&p.0, &p.1, &p.2, p.3, &p.4);
+    let (wl, wr, rl) = (
+        as_profile(&wheel_left)?,
+        as_profile(&wheel_right)?,
+        as_profile(&rail)?,
+    );
+    let place = |r0: f64| Placement {
+        gauge,
+        gauge_depth,
+        inclination,
+        flange_back_distance,
+        flange_back_position,
+        r0,
+    };
+    let (pl, pr) = (place(r0_left), place(r0_right));
+    let y = y.as_slice()?;
+    let out = py
+        .detach(|| railcore::contact::geometry::sweep((&wl, &pl), (&wr, &pr), &rl, y, roll))
+        .map_err(to_py)?;
+    let dict = PyDict::new(py);
+    let column = |f: &dyn Fn(&railcore::contact::geometry::RigidContact) -> f64| {
+        out.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
+    };
+    dict.set_item("roll", column(&|c| c.roll))?;
+    dict.set_item("delta_r", column(&|c| c.delta_r()))?;
+    for (side, pick_side) in [("left", true), ("right", false)] {
+        let p = |c: &railcore::contact::geometry::RigidContact| {
+            if pick_side { c.left } else { c.right }
+        };
+        dict.set_item(format!("{side}_s_wheel"), column(&|c| p(c).s_wheel))?;
+        dict.set_item(format!("{side}_s_rail"), column(&|c| p(c).s_rail))?;
+        dict.set_item(format!("{side}_angle"), column(&|c| p(c).angle))?;
+        dict.set_item(format!("{side}_radius"), column(&|c| p(c).radius))?;
+        dict.set_item(
+            format!("{side}_z"),
+            column(&|c| if pick_side { c.z_left } else { c.z_right }),
+        )?;
+    }
+    Ok(dict)
+}
