@@ -4,6 +4,9 @@
 //! large steps, second-order convergence, Newton on a nonlinear spring with its tangent,
 //! the block/Woodbury path against the dense one, and failures reported as `Error::Solver`.
 
+// Small dense matrices are clearest written with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use std::ops::ControlFlow;
 
 use railcore::Error;
@@ -50,11 +53,11 @@ impl Model for Oscillator {
         if t > self.fail_after {
             f[0] = f64::NAN;
         }
-        if let Some(tg) = tangent {
-            if self.k3 != 0.0 {
-                let kt = 3.0 * self.k3 * q[0] * q[0];
-                tg.push_block(vec![SparseRow::new(vec![0], vec![1.0])], &[kt], &[0.0]);
-            }
+        if let Some(tg) = tangent
+            && self.k3 != 0.0
+        {
+            let kt = 3.0 * self.k3 * q[0] * q[0];
+            tg.push_block(vec![SparseRow::new(vec![0], vec![1.0])], &[kt], &[0.0]);
         }
         Ok(())
     }

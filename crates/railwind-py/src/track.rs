@@ -109,7 +109,7 @@ pub fn track_evaluate<'py>(
         .detach(|| -> railcore::Result<Vec<Vec<f64>>> {
             let [x, lv, rv, ll, rl] = arrays;
             let irr = Irregularity::from_samples(x, lv, rv, ll, rl)?;
-            let mut cols = vec![Vec::with_capacity(at.len()); 8];
+            let mut cols: Vec<Vec<f64>> = (0..8).map(|_| Vec::with_capacity(at.len())).collect();
             for &xq in at {
                 let (l, r) = (irr.at(xq, true), irr.at(xq, false));
                 for (c, v) in cols.iter_mut().zip([
