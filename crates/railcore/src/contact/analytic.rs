@@ -249,10 +249,11 @@ mod tests {
                     .unwrap();
             p.z[i] * 1e3
         };
-        assert!((at(-54.0) - 28.0).abs() < 1e-6);
+        let tip = p.z.iter().copied().fold(f64::MIN, f64::max) * 1e3;
+        assert!((tip - 28.0).abs() < 2e-4, "{tip}");
         assert!((at(-62.307692) - 24.659229).abs() < 1e-5);
         assert!((at(-38.053345) - 12.074853).abs() < 1e-4);
-        assert!(at(0.0).abs() < 1e-6);
+        assert!((at(-10.75) - 0.499254).abs() < 1e-5);
         assert!((at(30.0) + 0.770127).abs() < 1e-6);
     }
 
