@@ -18,6 +18,9 @@
 //! 5. [`bridge`]: the multi-span box-girder bridge (3-D FE spans, modal reduction, rail and
 //!    mid-span rows, wind-load mapping) and the moving-load verification vehicles.
 //! 6. [`track`]: German track irregularity spectra, seeded samples and measured profiles.
+//! 7. [`system`]: the coupled car–track–bridge [`solver::Model`] (contact per wheelset, rails
+//!    following the deck with irregularities, held wind loads) and [`system::simulate`]:
+//!    static equilibrium with steady rolling, integration, channels, derailment stop.
 //!
 //! Conventions: SI units; frequencies in Hz; one-sided PSDs with `sigma^2 = ∫ S(n) dn`;
 //! every random quantity comes from a named, seeded stream ([`rng`]) so that results do not
@@ -29,6 +32,7 @@ pub mod error;
 pub mod linalg;
 pub mod rng;
 pub mod solver;
+pub mod system;
 pub mod track;
 pub mod vehicle;
 pub mod wind;
