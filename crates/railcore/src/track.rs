@@ -170,7 +170,11 @@ pub fn generate(options: &GenerateOptions) -> Result<Irregularity> {
     positive("dx", o.dx)?;
     crate::error::non_negative("period", o.period)?;
     let tau = std::f64::consts::TAU;
-    let period = if o.period > 0.0 { o.period } else { 2.0 * length };
+    let period = if o.period > 0.0 {
+        o.period
+    } else {
+        2.0 * length
+    };
     let dw = tau / period;
     let (w_lo, w_hi) = (tau / o.band.lambda_max, tau / o.band.lambda_min);
     let (k_lo, k_hi) = ((w_lo / dw).ceil() as usize, (w_hi / dw).floor() as usize);

@@ -58,7 +58,7 @@ fn get<'py, T: FromPyObjectOwned<'py>>(
 }
 
 /// `BridgeParams` from the dict of `railwind.bridge.Bridge` (missing keys: defaults).
-fn params(d: &Bound<'_, PyDict>) -> PyResult<BridgeParams> {
+pub(crate) fn params(d: &Bound<'_, PyDict>) -> PyResult<BridgeParams> {
     let mut p = BridgeParams::default();
     p.spans = get(d, "spans", p.spans)?;
     p.span_length = get(d, "span_length", p.span_length)?;
