@@ -13,10 +13,21 @@ from importlib.metadata import PackageNotFoundError, version
 
 from railwind import wind
 from railwind.errors import ConfigError, RailwindError, SolverError
+from railwind.scenario import Scenario
+from railwind.simulation import Result, simulate
 
 try:
     __version__ = version("railwind")
 except PackageNotFoundError:  # pragma: no cover - running from a source tree
     __version__ = "0.0.0"
 
-__all__ = ["ConfigError", "RailwindError", "SolverError", "__version__", "wind"]
+__all__ = [
+    "ConfigError",
+    "RailwindError",
+    "Result",
+    "Scenario",
+    "SolverError",
+    "__version__",
+    "simulate",
+    "wind",
+]

@@ -3,6 +3,7 @@ prints or writes what it returns; no physics here.
 
     railwind wind [--U 25 --V 60 --z 20 --L 25] [--out DIR]
     railwind contact [--wheel s1002|lma|FILE] [--rail uic60|60n|FILE] [--out DIR]
+    railwind run [CONFIG] [--out DIR] [--seed N] [--set key=value ...]
     railwind config [PATH]
 """
 
@@ -111,6 +112,52 @@ def _print_wind_table(report) -> None:
         table.add_row(*(f"{c[key][i]:.4g}" for key, _ in columns))
     console.print(table)
     console.print(f"α0: u {s['alpha0_u']:.3f}, w {s['alpha0_w']:.3f}; spectra in m²/s³")
+
+
+@app.command()
+def run(
+    path: Annotated[
+        Path | None, typer.Argument(help="scenario file (TOML); default: the paper's base case")
+    ] = None,
+    out: Annotated[Path, typer.Option(help="output folder")] = Path("railwind-out/run"),
+    seed: Annotated[int | None, typer.Option(help="seed of every random stream")] = None,
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", help="override a scenario value, e.g. --set wind.U=30"),
+    ] = None,
+) -> None:
+    """One crossing of the car over the bridge in turbulent crosswind.
+
+    Prints the summary and writes summary.json, timeseries.h5, scenario.toml and figures.
+    """
+    from railwind.scenario import Scenario, parse_assignment
+    from railwind.simulation import simulate
+
+    out = _writable(out)
+    try:
+        scenario = Scenario.default() if path is None else Scenario.from_toml(path)
+        scenario = scenario.with_values(dict(parse_assignment(a) for a in set_ or []))
+        with console.status("simulating…") as status:
+            result = simulate(scenario, seed=seed, progress=lambda m: status.update(m))
+    except RailwindError as error:
+        console.print(f"[red]error:[/red] {error}")
+        raise typer.Exit(2) from None
+    result.save(out)
+    _print_summary(result.summary)
+    console.print(f"wrote summary.json, timeseries.h5, scenario.toml and figures to {out}")
+    if result.status != "completed":
+        raise typer.Exit(3)
+
+
+def _print_summary(summary: dict) -> None:
+    table = Table(title=f"status: {summary['status']} {summary['detail']}".strip())
+    table.add_column("index")
+    table.add_column("value", justify="right")
+    for section in ("vehicle", "bridge", "equilibrium", "timing"):
+        for key, value in summary[section].items():
+            text = "–" if value is None else f"{value:.4g}"
+            table.add_row(f"{section}.{key}", text)
+    console.print(table)
 
 
 @app.command()

@@ -79,3 +79,26 @@ def coherence_figure(report: WindReport, path: Path) -> Path:
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, path)
+
+
+def run_figures(result, out: Path) -> list[Path]:
+    """Time histories of one run like the paper's Fig. 9 (car-body accelerations, wheel–rail
+    forces, mid-span accelerations), with the window on the bridge shaded."""
+    ch, (t0, t1) = result.channels, result.window
+    t = ch["time"]
+    panels = [
+        ("carbody_lateral_acc", "car-body lateral acc., m/s²"),
+        ("carbody_vertical_acc", "car-body vertical acc., m/s²"),
+        ("Q_w0_left", "Q, leading left wheel, N"),
+        ("P_w0_left", "P, leading left wheel, N"),
+        ("midspan_lateral_acc", "mid-span lateral acc., m/s²"),
+        ("midspan_vertical_acc", "mid-span vertical acc., m/s²"),
+    ]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 11), sharex=True)
+    for ax, (name, label) in zip(axes, panels, strict=True):
+        ax.plot(t, ch[name], lw=0.7)
+        ax.axvspan(t0, t1, color="0.9", zorder=0)
+        ax.set_ylabel(label, fontsize=8)
+    axes[-1].set_xlabel("time, s")
+    axes[0].set_title(f"status: {result.status}; shaded: car on the bridge")
+    return [_save(fig, Path(out) / "timeseries.png")]

@@ -123,6 +123,38 @@ class SolverSection(Section):
     )
 
 
+class VehicleSection(Section):
+    """The car (physics §11)."""
+
+    params: str = Field(
+        "crh3",
+        description="parameter set: 'crh3' (Velaro/ICE3 values, §11), 'ice3_cn' (the second "
+        "published set) or a TOML file of railwind.vehicle.VehicleParams",
+    )
+    dofs: Literal[35, 42] = Field(35, description="5 DOF per body, or 6 with longitudinal")
+
+
+class BridgeSection(Section):
+    """The multi-span box girder (physics §12); unset values take the defaults of
+    railwind.bridge.Bridge (data/bridges/default.toml, with provenance)."""
+
+    spans: int | None = Field(None, ge=1, description="number of simply supported spans")
+    span_length: float | None = Field(None, gt=0, description="span between bearings, m")
+    elements_per_span: int | None = Field(None, ge=2, description="FE elements per span")
+    E: float | None = Field(None, gt=0, description="Young's modulus, Pa")
+    I_vertical: float | None = Field(None, gt=0, description="vertical bending inertia, m⁴")
+    I_lateral: float | None = Field(None, gt=0, description="lateral bending inertia, m⁴")
+    J_torsion: float | None = Field(None, gt=0, description="torsion constant, m⁴")
+    mass_per_length: float | None = Field(
+        None, gt=0, description="mass per length incl. second-stage dead load, kg/m"
+    )
+    damping_ratio: float | None = Field(None, ge=0, lt=1, description="modal damping ratio")
+    cutoff_hz: float | None = Field(None, gt=0, description="highest mode kept, Hz")
+    track_offset: float | None = Field(
+        None, description="lateral position of the loaded track's centre, m (+ left)"
+    )
+
+
 class RunSection(Section):
     """What runs: speed, record window, seed."""
 
@@ -147,6 +179,8 @@ class Scenario(Section):
     """One run of railwind: every section with its defaults (the paper's base case)."""
 
     wind: WindSection = Field(default_factory=WindSection)
+    vehicle: VehicleSection = Field(default_factory=VehicleSection)
+    bridge: BridgeSection = Field(default_factory=BridgeSection)
     track: TrackSection = Field(default_factory=TrackSection)
     solver: SolverSection = Field(default_factory=SolverSection)
     run: RunSection = Field(default_factory=RunSection)

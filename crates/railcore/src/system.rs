@@ -47,6 +47,11 @@ pub struct SystemParams {
     /// the static step sees perfect track and the car runs smoothly onto the irregular one
     /// [default, assumed: 20 m].
     pub irregularity_ramp: f64,
+    /// Time over which the wind loads fade in from t = 0, s: the static step carries gravity
+    /// only (a steady side force would be held by the flanges alone, as creep forces need
+    /// motion), and the running car takes up the wind smoothly on the approach
+    /// [default, assumed: 0.5 s].
+    pub wind_ramp: f64,
     /// Steps between refreshes of the finite-difference contact tangent (a slightly stale
     /// tangent only slows Newton down, it does not change the converged state).
     pub tangent_refresh: usize,
@@ -61,6 +66,7 @@ impl Default for SystemParams {
             report_span: 0,
             floor_height: 1.26,
             irregularity_ramp: 20.0,
+            wind_ramp: 0.5,
             tangent_refresh: 10,
         }
     }
@@ -112,6 +118,39 @@ impl WindLoads {
         }
         Ok(())
     }
+}
+
+/// Modal forces (`samples × n_modes`, row-major) of deck wind loads per unit length given
+/// at the bridge's deck nodes (`samples × nodes` each: drag N/m along +y, lift N/m along +z,
+/// moment N·m/m about +x), for [`WindLoads::deck`].
+pub fn deck_modal_forces(
+    bridge: &Bridge,
+    drag: &[f64],
+    lift: &[f64],
+    moment: &[f64],
+    samples: usize,
+) -> Result<Vec<f64>> {
+    let nodes = bridge.deck_nodes().len();
+    for (name, a) in [
+        ("deck_drag", drag),
+        ("deck_lift", lift),
+        ("deck_moment", moment),
+    ] {
+        if a.len() != samples * nodes {
+            return Err(Error::ShapeMismatch {
+                name,
+                found: a.len(),
+                expected: samples * nodes,
+            });
+        }
+    }
+    let p = bridge.n_modes();
+    let mut out = vec![0.0; samples * p];
+    for (j, chunk) in out.chunks_exact_mut(p).enumerate() {
+        let at = j * nodes..(j + 1) * nodes;
+        bridge.wind_modal_forces(&drag[at.clone()], &lift[at.clone()], &moment[at], chunk)?;
+    }
+    Ok(out)
 }
 
 /// One wheelset's DOF indices (y, z, roll, pitch, yaw; x if the set has it).
@@ -168,6 +207,7 @@ impl<'a> CoupledSystem<'a> {
         positive("derailment_lift", params.derailment_lift)?;
         all_finite("x_start", &[params.x_start, params.floor_height])?;
         crate::error::non_negative("irregularity_ramp", params.irregularity_ramp)?;
+        crate::error::non_negative("wind_ramp", params.wind_ramp)?;
         if params.report_span >= bridge.params().spans {
             return Err(Error::InvalidArgument {
                 name: "report_span",
@@ -397,7 +437,15 @@ impl<'a> CoupledSystem<'a> {
         let Some(w) = &self.wind else { return };
         let (j0, j1, a) = w.weights(t, w.car.len());
         let (l0, l1) = (w.car[j0], w.car[j1]);
-        let mix = |x0: f64, x1: f64| (1.0 - a) * x0 + a * x1;
+        let ramp = self.params.wind_ramp;
+        let fade = if t >= ramp {
+            1.0
+        } else if t <= 0.0 {
+            0.0
+        } else {
+            0.5 - 0.5 * (std::f64::consts::PI * t / ramp).cos()
+        };
+        let mix = |x0: f64, x1: f64| fade * ((1.0 - a) * x0 + a * x1);
         let load = CarBodyLoad {
             side: mix(l0.side, l1.side),
             lift: mix(l0.lift, l1.lift),

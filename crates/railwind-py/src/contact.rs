@@ -35,7 +35,7 @@ fn export(py: Python<'_>, p: Profile) -> ProfileData<'_> {
     )
 }
 
-fn import(
+pub(crate) fn import(
     kind: &str,
     y: &PyReadonlyArray1<f64>,
     z: &PyReadonlyArray1<f64>,

@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 
 mod bridge;
 mod contact;
+mod system;
 mod track;
 mod vehicle;
 mod wind;
@@ -43,6 +44,8 @@ mod _railcore {
     use crate::contact::{
         creep_forces, geometry_sweep, hertz, kalker_coefficients, profile_builtin, profile_read,
     };
+    #[pymodule_export]
+    use crate::system::simulate_coupled;
     #[pymodule_export]
     use crate::track::{track_evaluate, track_irregularities, track_psd};
     #[pymodule_export]

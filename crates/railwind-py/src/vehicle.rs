@@ -28,13 +28,13 @@ type ModeTable<'py> = (
     Vec<String>,
 );
 
-fn params(values: HashMap<String, f64>) -> PyResult<VehicleParams> {
+pub(crate) fn params(values: HashMap<String, f64>) -> PyResult<VehicleParams> {
     let mut pairs: Vec<(String, f64)> = values.into_iter().collect();
     pairs.sort_by(|a, b| a.0.cmp(&b.0));
     VehicleParams::from_pairs(&pairs).map_err(to_py)
 }
 
-fn dof_set(dofs: usize) -> PyResult<DofSet> {
+pub(crate) fn dof_set(dofs: usize) -> PyResult<DofSet> {
     DofSet::from_count(dofs).map_err(to_py)
 }
 

@@ -1,0 +1,229 @@
+//! Bindings of `railcore::system`: one coupled car–track–bridge run. The parts arrive as the
+//! plain data the other bindings already read (vehicle key/value pairs, the bridge dict,
+//! profile tuples, irregularity arrays, wind-load arrays); the result is a dict of channels
+//! and run facts. No physics here.
+
+use std::collections::HashMap;
+
+use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use railcore::bridge::Bridge;
+use railcore::contact::{ContactParams, CreepLaw, WheelsetContact};
+use railcore::solver::{Options, Params, StaticOptions};
+use railcore::system::{
+    CoupledSystem, RunOptions, RunResult, Status, SystemParams, WindLoads, deck_modal_forces,
+    simulate,
+};
+use railcore::track::Irregularity;
+use railcore::vehicle::{CarBodyLoad, Vehicle};
+use railcore::wind::synthesis::Hold;
+
+use crate::bridge::{params as bridge_params, to_py_solver};
+use crate::contact::import as import_profile;
+use crate::vehicle::{dof_set, params as vehicle_params};
+use crate::{pick, to_py};
+
+type ProfileIn<'py> = (
+    String,
+    PyReadonlyArray1<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+    f64,
+    String,
+);
+
+fn item<'py, T: FromPyObjectOwned<'py>>(
+    d: &Bound<'py, PyDict>,
+    key: &str,
+    default: T,
+) -> PyResult<T> {
+    match d.get_item(key)? {
+        Some(v) if !v.is_none() => v.extract::<T>().map_err(|_| {
+            pyo3::exceptions::PyValueError::new_err(format!("{key} has the wrong type: {v}"))
+        }),
+        _ => Ok(default),
+    }
+}
+
+fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
+    let mut p = ContactParams::default();
+    p.gauge = item(d, "gauge", p.gauge)?;
+    p.inclination = item(d, "inclination", p.inclination)?;
+    p.mu = item(d, "friction", p.mu)?;
+    p.r0 = item(d, "r0", p.r0)?;
+    p.flange_back_distance = item(d, "flange_back_distance", p.flange_back_distance)?;
+    let law: String = item(d, "creep_law", "shen_hedrick_elkins".to_string())?;
+    p.creep_law = pick(
+        "creep_law",
+        &law,
+        &[
+            ("shen_hedrick_elkins", CreepLaw::ShenHedrickElkins),
+            ("linear", CreepLaw::Linear),
+            ("fastsim", CreepLaw::Fastsim(Default::default())),
+        ],
+    )?;
+    Ok(p)
+}
+
+fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
+    let mut p = SystemParams::default();
+    p.speed = item(d, "speed", p.speed)?;
+    p.x_start = item(d, "x_start", p.x_start)?;
+    p.derailment_lift = item(d, "derailment_lift", p.derailment_lift)?;
+    p.report_span = item(d, "report_span", p.report_span)?;
+    p.floor_height = item(d, "floor_height", p.floor_height)?;
+    p.irregularity_ramp = item(d, "irregularity_ramp", p.irregularity_ramp)?;
+    p.wind_ramp = item(d, "wind_ramp", p.wind_ramp)?;
+    p.tangent_refresh = item(d, "tangent_refresh", p.tangent_refresh)?;
+    Ok(p)
+}
+
+fn run_options(d: &Bound<'_, PyDict>) -> PyResult<RunOptions> {
+    let mut integrator = Options::new(item(d, "dt", 1e-4)?);
+    integrator.params = Params::chung_hulbert(item(d, "rho_inf", 0.9)?).map_err(to_py)?;
+    integrator.rel_tol = item(d, "rel_tol", integrator.rel_tol)?;
+    integrator.max_iterations = item(d, "max_iterations", integrator.max_iterations)?;
+    Ok(RunOptions {
+        integrator,
+        statics: StaticOptions::default(),
+        n_steps: item(d, "n_steps", 0usize)?,
+        record_every: item(d, "record_every", 1usize)?,
+    })
+}
+
+/// Car loads `(side, lift, roll)` per sample and the deck loads (samples × nodes each).
+struct WindIn<'py> {
+    dt_w: f64,
+    hold: String,
+    car: [PyReadonlyArray1<'py, f64>; 3],
+    deck: Option<[PyReadonlyArray2<'py, f64>; 3]>,
+}
+
+fn wind_loads(w: &WindIn<'_>, bridge: &Bridge) -> PyResult<WindLoads> {
+    let hold = pick(
+        "wind.hold",
+        &w.hold,
+        &[("zero_order", Hold::ZeroOrder), ("linear", Hold::Linear)],
+    )?;
+    let [side, lift, roll] = [&w.car[0], &w.car[1], &w.car[2]].map(|a| a.as_slice());
+    let (side, lift, roll) = (side?, lift?, roll?);
+    let car = (0..side.len().min(lift.len()).min(roll.len()))
+        .map(|j| CarBodyLoad {
+            side: side[j],
+            lift: lift[j],
+            roll: roll[j],
+            ..CarBodyLoad::default()
+        })
+        .collect::<Vec<_>>();
+    let deck = match &w.deck {
+        Some([d, l, m]) => deck_modal_forces(
+            bridge,
+            d.as_slice()?,
+            l.as_slice()?,
+            m.as_slice()?,
+            car.len(),
+        )
+        .map_err(to_py)?,
+        None => Vec::new(),
+    };
+    Ok(WindLoads {
+        dt_w: w.dt_w,
+        hold,
+        car,
+        deck,
+    })
+}
+
+fn result_dict<'py>(py: Python<'py>, run: RunResult) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    let (status, detail) = match &run.status {
+        Status::Completed => ("completed", String::new()),
+        Status::Derailed { time, wheel, lift } => (
+            "derailed",
+            format!("wheel {wheel} lifted {lift:.4} m at t = {time:.4} s"),
+        ),
+        Status::Failed(error) => ("failed", error.to_string()),
+    };
+    out.set_item("status", status)?;
+    out.set_item("detail", detail)?;
+    out.set_item("residual_acceleration", run.residual_acceleration)?;
+    out.set_item("static_iterations", run.static_iterations)?;
+    out.set_item("steps", run.steps)?;
+    out.set_item("newton_iterations", run.newton_iterations)?;
+    let channels = PyDict::new(py);
+    let units = PyDict::new(py);
+    let c = run.channels;
+    channels.set_item("time", c.time.into_pyarray(py))?;
+    for ((name, unit), values) in c.names.into_iter().zip(c.units).zip(c.values) {
+        units.set_item(&name, unit)?;
+        channels.set_item(name, values.into_pyarray(py))?;
+    }
+    out.set_item("channels", channels)?;
+    out.set_item("units", units)?;
+    Ok(out)
+}
+
+/// One coupled run: builds the car, the bridge, the contact and the loads, solves the static
+/// equilibrium and integrates; returns a dict with `status` (`completed`, `derailed`,
+/// `failed`), `detail`, `residual_acceleration`, iteration counts, `channels` and `units`.
+#[pyfunction]
+#[pyo3(signature = (vehicle, dofs, bridge, wheel, rail, contact, system, run, irregularity=None, wind_dt=None, wind_hold="zero_order", car_loads=None, deck_loads=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_coupled<'py>(
+    py: Python<'py>,
+    vehicle: HashMap<String, f64>,
+    dofs: usize,
+    bridge: &Bound<'py, PyDict>,
+    wheel: ProfileIn<'py>,
+    rail: ProfileIn<'py>,
+    contact: &Bound<'py, PyDict>,
+    system: &Bound<'py, PyDict>,
+    run: &Bound<'py, PyDict>,
+    irregularity: Option<[PyReadonlyArray1<'py, f64>; 5]>,
+    wind_dt: Option<f64>,
+    wind_hold: &str,
+    car_loads: Option<[PyReadonlyArray1<'py, f64>; 3]>,
+    deck_loads: Option<[PyReadonlyArray2<'py, f64>; 3]>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let vehicle = Vehicle::new(&vehicle_params(vehicle)?, dof_set(dofs)?).map_err(to_py)?;
+    let bridge_p = bridge_params(bridge)?;
+    let wheel = import_profile(&wheel.0, &wheel.1, &wheel.2, wheel.3, &wheel.4)?;
+    let rail = import_profile(&rail.0, &rail.1, &rail.2, rail.3, &rail.4)?;
+    let contact_p = contact_params(contact)?;
+    let system_p = system_params(system)?;
+    let options = run_options(run)?;
+    let irregularity = match irregularity {
+        Some(cols) => {
+            let [x, lv, rv, ll, rl] = cols.map(|c| c.as_slice().map(|s| s.to_vec()));
+            Some(Irregularity::from_samples(x?, lv?, rv?, ll?, rl?).map_err(to_py)?)
+        }
+        None => None,
+    };
+    let bridge = py.detach(|| Bridge::new(bridge_p)).map_err(to_py)?;
+    let wind = match (wind_dt, car_loads) {
+        (Some(dt_w), Some(car)) => Some(wind_loads(
+            &WindIn {
+                dt_w,
+                hold: wind_hold.to_string(),
+                car,
+                deck: deck_loads,
+            },
+            &bridge,
+        )?),
+        _ => None,
+    };
+    let result = py.detach(|| {
+        let contact = WheelsetContact::new(&wheel, &rail, &contact_p)?;
+        let mut coupled = CoupledSystem::new(
+            &vehicle,
+            &bridge,
+            &contact,
+            irregularity.as_ref(),
+            wind,
+            system_p,
+        )?;
+        simulate(&mut coupled, &options)
+    });
+    result_dict(py, result.map_err(to_py_solver)?)
+}
