@@ -1,6 +1,8 @@
 """Type stubs of the native module built from crates/railwind-py (a translation table of
 railcore). Errors arrive as ValueError; the Python wrappers turn them into ConfigError."""
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -200,3 +202,21 @@ def geometry_sweep(
     r0_left: float,
     r0_right: float,
 ) -> dict[str, NDArray[np.float64]]: ...
+
+# --- system: one coupled car–track–bridge run -------------------------------------------------
+
+def simulate_coupled(
+    vehicle: dict[str, float],
+    dofs: int,
+    bridge: dict[str, Any],
+    wheel: ProfileData,
+    rail: ProfileData,
+    contact: dict[str, Any],
+    system: dict[str, Any],
+    run: dict[str, Any],
+    irregularity: list[NDArray[np.float64]] | None = None,
+    wind_dt: float | None = None,
+    wind_hold: str = "zero_order",
+    car_loads: list[NDArray[np.float64]] | None = None,
+    deck_loads: list[NDArray[np.float64]] | None = None,
+) -> dict[str, Any]: ...
