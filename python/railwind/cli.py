@@ -4,6 +4,7 @@ prints or writes what it returns; no physics here.
     railwind wind [--U 25 --V 60 --z 20 --L 25] [--out DIR]
     railwind contact [--wheel s1002|lma|FILE] [--rail uic60|60n|FILE] [--out DIR]
     railwind run [CONFIG] [--out DIR] [--seed N] [--set key=value ...]
+    railwind study NAME [--seeds N] [--workers N] [--scheduler ADDR] [--out DIR]
     railwind config [PATH]
 """
 
@@ -158,6 +159,65 @@ def _print_summary(summary: dict) -> None:
             text = "–" if value is None else f"{value:.4g}"
             table.add_row(f"{section}.{key}", text)
     console.print(table)
+
+
+@app.command()
+def study(
+    name: Annotated[str, typer.Argument(help="discretization, vehicle-speed or wind-speed")],
+    config_path: Annotated[
+        Path | None, typer.Option("--config", help="base scenario (TOML); default: base case")
+    ] = None,
+    seeds: Annotated[int, typer.Option(help="seeds per case (mean and spread)")] = 1,
+    workers: Annotated[int, typer.Option(help="local worker processes")] = 1,
+    scheduler: Annotated[
+        str | None, typer.Option(help="Dask scheduler address, e.g. tcp://host:8786")
+    ] = None,
+    out: Annotated[Path | None, typer.Option(help="output folder")] = None,
+    set_: Annotated[
+        list[str] | None, typer.Option("--set", help="override a base-scenario value")
+    ] = None,
+) -> None:
+    """The paper's case matrices (physics §16), each case with and without SCFs.
+
+    Writes cases/<case>.json as each case finishes (a rerun resumes), cases.csv (one row per
+    run) and summary.csv (mean and spread over seeds, relative errors without vs with SCF).
+    """
+    from functools import partial
+
+    from rich.progress import Progress
+
+    from railwind.scenario import Scenario, parse_assignment
+    from railwind.study import aggregate, case_matrix, run_cases, simulate_case, write_table
+
+    out = _writable(out or Path("railwind-out") / name)
+    try:
+        base = Scenario.default() if config_path is None else Scenario.from_toml(config_path)
+        base = base.with_values(dict(parse_assignment(a) for a in set_ or []))
+        base = base.with_values({"output.figures": False})
+        cases = case_matrix(name, seeds=seeds)
+        evaluate = partial(simulate_case, base.model_dump(mode="json"))
+        with Progress(console=console) as bar:
+            task = bar.add_task(f"{name}: {len(cases)} runs", total=len(cases))
+            results = run_cases(
+                cases,
+                evaluate,
+                out,
+                workers=workers,
+                scheduler=scheduler,
+                progress=lambda r: bar.advance(task),
+            )
+    except RailwindError as error:
+        console.print(f"[red]error:[/red] {error}")
+        raise typer.Exit(2) from None
+    rows = [
+        {"case": r.case.name, "status": r.status, "error": r.error, **r.summary} for r in results
+    ]
+    write_table(rows, out / "cases.csv")
+    write_table(aggregate(results), out / "summary.csv")
+    failed = [r for r in results if r.status != "ok"]
+    for r in failed:
+        console.print(f"[yellow]{r.case.name}[/yellow] failed: {r.error}")
+    console.print(f"{len(results) - len(failed)} of {len(results)} runs ok; tables in {out}")
 
 
 @app.command()

@@ -197,3 +197,82 @@ def _load(folder: Path, case: Case) -> CaseResult | None:
 def _normalized(case: Case) -> Case:
     """The case as it reads back from JSON (tuples become lists, keys strings)."""
     return Case(**json.loads(json.dumps(asdict(case))))
+
+
+# ---------------------------------------------------------------------------------------------
+# The paper's studies: coupled runs, tables
+# ---------------------------------------------------------------------------------------------
+
+
+def simulate_case(base: dict[str, Any], case: Case) -> dict[str, Any]:
+    """Evaluator of the paper's studies: the coupled run of ``base`` (a scenario as a dict)
+    with the case's overrides; returns the flattened summary (``vehicle.…``, ``bridge.…``)."""
+    from railwind.scenario import Scenario
+    from railwind.simulation import simulate
+
+    scenario = Scenario.from_dict(base).with_values(case.overrides())
+    result = simulate(scenario)
+    if result.status != "completed":
+        raise RuntimeError(f"run {result.status}: {result.summary['detail']}")
+    return flatten(result.summary)
+
+
+def flatten(summary: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """``{"vehicle": {"x": 1}}`` → ``{"vehicle.x": 1}``."""
+    out: dict[str, Any] = {}
+    for key, value in summary.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            out |= flatten(value, f"{name}.")
+        else:
+            out[name] = value
+    return out
+
+
+def aggregate(results: Sequence[CaseResult]) -> list[dict[str, Any]]:
+    """One row per swept value and SCF switch: mean and spread (sample std) over the seeds of
+    every numeric index, and the relative error of the run without SCF against the one with,
+    ``(R_noSCF − R_SCF)/R_SCF × 100`` (physics §15; also against R_noSCF)."""
+    import numpy as np
+
+    groups: dict[tuple, list[dict[str, Any]]] = {}
+    for r in results:
+        if r.status == "ok":
+            key = (tuple(sorted(r.case.values.items())), r.case.scf)
+            groups.setdefault(key, []).append(r.summary)
+    rows = []
+    for (values, scf), summaries in groups.items():
+        row: dict[str, Any] = {**dict(values), "scf": scf, "seeds": len(summaries)}
+        for name in summaries[0]:
+            xs = [s.get(name) for s in summaries]
+            if all(isinstance(x, int | float) and not isinstance(x, bool) for x in xs):
+                row[f"{name}.mean"] = float(np.mean(xs))
+                row[f"{name}.std"] = float(np.std(xs, ddof=1)) if len(xs) > 1 else 0.0
+        rows.append(row)
+    by_key = {key: row for row, key in zip(rows, groups, strict=True)}
+    for (values, scf), row in by_key.items():
+        other = by_key.get((values, True))
+        if scf or other is None:
+            continue
+        for name, value in list(row.items()):
+            if name.endswith(".mean") and name in other and other[name]:
+                base = name.removesuffix(".mean")
+                row[f"{base}.error_pct"] = (value - other[name]) / other[name] * 100.0
+                if value:
+                    row[f"{base}.error_pct_noscf_ref"] = (value - other[name]) / value * 100.0
+    return rows
+
+
+def write_table(rows: Sequence[dict[str, Any]], path: str | Path) -> Path:
+    """Rows of dicts as CSV, the union of their keys as columns (in first-seen order)."""
+    import csv
+
+    columns: list[str] = []
+    for row in rows:
+        columns += [k for k in row if k not in columns]
+    path = Path(path)
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.DictWriter(handle, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(rows)
+    return path

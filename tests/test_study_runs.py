@@ -1,0 +1,35 @@
+"""The paper's studies on coupled runs, small but real: one short span, Δt = 5e-4 s."""
+
+import csv
+
+import pytest
+from typer.testing import CliRunner
+
+from railwind.cli import app
+
+SMALL = {
+    "bridge.spans": 1,
+    "track.approach_before": 30.0,
+    "track.approach_after": 5.0,
+    "solver.dt": 5e-4,
+    "wind.scf_form": "exponential",
+    "wind.bridge_loads": False,
+}
+
+
+@pytest.mark.slow
+def test_vehicle_speed_study_writes_tables_and_resumes(tmp_path):
+    args = ["study", "vehicle-speed", "--out", str(tmp_path), "--workers", "2"]
+    for key, value in SMALL.items():
+        args += ["--set", f"{key}={str(value).lower() if isinstance(value, bool) else value}"]
+    first = CliRunner().invoke(app, args)
+    assert first.exit_code == 0, first.output
+    assert "10 of 10 runs ok" in first.output
+    with (tmp_path / "summary.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 10
+    noscf = [r for r in rows if r["scf"] == "False"]
+    assert all(r["vehicle.carbody_lateral_acc_rms.error_pct"] for r in noscf)
+    # a rerun finds every case on disk and computes nothing
+    again = CliRunner().invoke(app, args)
+    assert again.exit_code == 0 and "10 of 10 runs ok" in again.output
