@@ -166,6 +166,8 @@ impl BlockFactor {
 pub struct WoodburyWork {
     /// `Z = S⁻¹ Bᵀ`, column `j` at `z[j*n..(j+1)*n]`.
     z: Vec<f64>,
+    bz: Vec<f64>,
+    bx: Vec<f64>,
     g: Vec<f64>,
     y: Vec<f64>,
     work: Vec<f64>,
@@ -173,14 +175,16 @@ pub struct WoodburyWork {
 
 impl WoodburyWork {
     /// Solves `(S + Bᵀ W B) x = b` in place, with `S` factored in `s`, `rows` the rows of
-    /// `B` and `w` the dense `r × r` middle matrix. Uses
+    /// `B` and `w` the dense `r × r` middle matrix, block-diagonal with the block `sizes`
+    /// (one block of size `r` if they do not add up to `r`). Uses
     /// `x = S⁻¹b − Z (I + W B Z)⁻¹ W B S⁻¹ b` with `Z = S⁻¹ Bᵀ`, which needs no inverse of
-    /// `W` (a contact that opens has `W = 0`). Errors with `Singular` if the `r × r`
-    /// capacitance matrix is singular.
+    /// `W` (a contact that opens has `W = 0`); the products with `W` run block by block.
+    /// Errors with `Singular` if the `r × r` capacitance matrix is singular.
     pub fn solve(
         &mut self,
         s: &mut BlockFactor,
         rows: &[SparseRow],
+        sizes: &[usize],
         w: &[f64],
         b: &mut [f64],
     ) -> Result<()> {
@@ -189,6 +193,12 @@ impl WoodburyWork {
         if r == 0 {
             return Ok(());
         }
+        let whole = [r];
+        let sizes = if sizes.iter().sum::<usize>() == r {
+            sizes
+        } else {
+            &whole[..]
+        };
         self.z.clear();
         self.z.resize(n * r, 0.0);
         for (j, row) in rows.iter().enumerate() {
@@ -196,26 +206,33 @@ impl WoodburyWork {
             row.add_scaled_to(1.0, col);
             s.solve_in_place(col);
         }
-        // B Z (r × r), then G = I + W (B Z).
-        let mut bz = vec![0.0; r * r];
+        // B Z (r × r), then G = I + W (B Z), block rows of W only.
+        self.bz.clear();
+        self.bz.resize(r * r, 0.0);
         for (i, row) in rows.iter().enumerate() {
             for j in 0..r {
-                bz[i * r + j] = row.dot(&self.z[j * n..(j + 1) * n]);
+                self.bz[i * r + j] = row.dot(&self.z[j * n..(j + 1) * n]);
             }
         }
         self.g.clear();
         self.g.resize(r * r, 0.0);
-        for i in 0..r {
-            for j in 0..r {
-                let wbz: f64 = (0..r).map(|k| w[i * r + k] * bz[k * r + j]).sum();
-                self.g[i * r + j] = wbz + if i == j { 1.0 } else { 0.0 };
-            }
-        }
-        // y = G⁻¹ W (B S⁻¹ b).
-        let bx: Vec<f64> = rows.iter().map(|row| row.dot(b)).collect();
+        self.bx.clear();
+        self.bx.extend(rows.iter().map(|row| row.dot(b)));
         self.y.clear();
-        self.y
-            .extend((0..r).map(|i| (0..r).map(|k| w[i * r + k] * bx[k]).sum::<f64>()));
+        self.y.resize(r, 0.0);
+        let mut start = 0;
+        for &size in sizes {
+            let block = start..start + size;
+            for i in block.clone() {
+                let wi = &w[i * r..(i + 1) * r];
+                for j in 0..r {
+                    let wbz: f64 = block.clone().map(|k| wi[k] * self.bz[k * r + j]).sum();
+                    self.g[i * r + j] = wbz + if i == j { 1.0 } else { 0.0 };
+                }
+                self.y[i] = block.clone().map(|k| wi[k] * self.bx[k]).sum();
+            }
+            start += size;
+        }
         let lu = Lu::new(
             r,
             std::mem::take(&mut self.g),
@@ -264,32 +281,37 @@ mod tests {
             SparseRow::new(vec![0, 2], vec![1.0, -1.0]),
             SparseRow::new(vec![1, 3], vec![0.5, 2.0]),
         ];
-        let w = vec![5.0, 1.0, 0.0, 2.0];
-        // Dense A = S + Bᵀ W B.
-        let mut a = sys.to_dense(Matrix::Mass);
-        let dense_b = |r: &SparseRow| {
-            let mut v = vec![0.0; 4];
-            r.add_scaled_to(1.0, &mut v);
-            v
-        };
-        let bm: Vec<Vec<f64>> = rows.iter().map(dense_b).collect();
-        for i in 0..4 {
-            for j in 0..4 {
-                for p in 0..2 {
-                    for q in 0..2 {
-                        a[i * 4 + j] += bm[p][i] * w[p * 2 + q] * bm[q][j];
+        // one full 2×2 block, and two 1×1 blocks (the block-by-block products)
+        for (w, sizes) in [
+            (vec![5.0, 1.0, 0.0, 2.0], &[2][..]),
+            (vec![5.0, 0.0, 0.0, 2.0], &[1, 1][..]),
+        ] {
+            // Dense A = S + Bᵀ W B.
+            let mut a = sys.to_dense(Matrix::Mass);
+            let dense_b = |r: &SparseRow| {
+                let mut v = vec![0.0; 4];
+                r.add_scaled_to(1.0, &mut v);
+                v
+            };
+            let bm: Vec<Vec<f64>> = rows.iter().map(dense_b).collect();
+            for i in 0..4 {
+                for j in 0..4 {
+                    for p in 0..2 {
+                        for q in 0..2 {
+                            a[i * 4 + j] += bm[p][i] * w[p * 2 + q] * bm[q][j];
+                        }
                     }
                 }
             }
-        }
-        let rhs = [1.0, 2.0, 3.0, 4.0];
-        let mut x = rhs.to_vec();
-        WoodburyWork::default()
-            .solve(&mut s, &rows, &w, &mut x)
-            .unwrap();
-        for i in 0..4 {
-            let ax: f64 = (0..4).map(|j| a[i * 4 + j] * x[j]).sum();
-            assert!((ax - rhs[i]).abs() < 1e-12, "{ax} vs {}", rhs[i]);
+            let rhs = [1.0, 2.0, 3.0, 4.0];
+            let mut x = rhs.to_vec();
+            WoodburyWork::default()
+                .solve(&mut s, &rows, sizes, &w, &mut x)
+                .unwrap();
+            for i in 0..4 {
+                let ax: f64 = (0..4).map(|j| a[i * 4 + j] * x[j]).sum();
+                assert!((ax - rhs[i]).abs() < 1e-12, "{ax} vs {}", rhs[i]);
+            }
         }
     }
 }

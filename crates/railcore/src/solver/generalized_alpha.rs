@@ -330,7 +330,13 @@ impl Run {
                 *x = -*x;
             }
             self.woodbury
-                .solve(s, &self.tangent.rows, &self.w, &mut self.r)
+                .solve(
+                    s,
+                    &self.tangent.rows,
+                    &self.tangent.sizes,
+                    &self.w,
+                    &mut self.r,
+                )
                 .map_err(|_| solver_error("singular Newton matrix", t1, iteration, residual))?;
             for (q, d) in self.q1.iter_mut().zip(&self.r) {
                 *q += d;
