@@ -1,0 +1,81 @@
+//! Criterion bench of the coupled car–track–bridge system (`railcore::system`): the cost of
+//! one integration step of the CRH3 car on S1002/UIC60 over the bridge with irregularities
+//! (contact of four wheelsets, Newton with the low-rank tangent), at 1, 3 and 10 spans.
+//! Set-up (tables, modes, static equilibrium) happens outside the timed part. Touches only
+//! the public API of railcore.
+//!
+//! Quick run: `cargo bench -p railcore --bench system -- --quick`.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use railcore::bridge::{Bridge, BridgeParams};
+use railcore::contact::profile::parse_simpack;
+use railcore::contact::{ContactParams, Profile, WheelsetContact};
+use railcore::solver::{Options, StaticOptions};
+use railcore::system::{CoupledSystem, RunOptions, SystemParams, simulate};
+use railcore::track::{GenerateOptions, generate};
+use railcore::vehicle::{DofSet, Vehicle, VehicleParams};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn profile(file: &str, name: &str, inclination: f64) -> Profile {
+    let path = format!(
+        "{}/../../tests/data/contact_mbench/profiles/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(path).expect("benchmark profile");
+    parse_simpack(&text, name, inclination).expect("benchmark profile")
+}
+
+fn steps(c: &mut Criterion) {
+    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).expect("car");
+    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
+    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
+    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).expect("contact");
+    let irregularity = generate(&GenerateOptions::new(-60.0, 400.0, 1)).expect("track");
+    let mut group = c.benchmark_group("coupled_2000_steps_dt1e-4");
+    group.sample_size(10);
+    for spans in [1, 3, 10] {
+        let bridge = Bridge::new(BridgeParams {
+            spans,
+            ..BridgeParams::default()
+        })
+        .expect("bridge");
+        // The car starts with its leading wheelset 2 m before the bridge: the timed steps
+        // are on the deck.
+        let params = SystemParams {
+            x_start: -12.0,
+            irregularity_ramp: 1.0,
+            ..SystemParams::default()
+        };
+        let options = RunOptions {
+            integrator: Options::new(1e-4),
+            statics: StaticOptions::default(),
+            n_steps: 2000,
+            record_every: 20,
+        };
+        group.bench_with_input(BenchmarkId::from_parameter(spans), &spans, |b, _| {
+            b.iter(|| {
+                let mut system = CoupledSystem::new(
+                    &vehicle,
+                    &bridge,
+                    &contact,
+                    Some(&irregularity),
+                    None,
+                    params,
+                )
+                .expect("system");
+                black_box(simulate(&mut system, &options).expect("run").steps)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(8));
+    targets = steps
+}
+criterion_main!(benches);
