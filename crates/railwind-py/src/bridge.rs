@@ -6,7 +6,6 @@
 use std::ops::ControlFlow;
 
 use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -16,7 +15,7 @@ use railcore::bridge::{
 };
 use railcore::solver::{Model, Options, Params, StaticOptions, integrate, static_equilibrium};
 
-use crate::to_py;
+use crate::{dict_value, to_py};
 
 /// railcore's errors for Python: the solver failure becomes `railwind.SolverError` with
 /// `time`, `iterations` and `residual` attributes; everything else a `ValueError`.
@@ -49,12 +48,7 @@ fn get<'py, T: FromPyObjectOwned<'py>>(
     key: &str,
     default: T,
 ) -> PyResult<T> {
-    match d.get_item(key)? {
-        Some(v) if !v.is_none() => v.extract::<T>().map_err(|_| {
-            PyValueError::new_err(format!("bridge parameter {key} has the wrong type: {v}"))
-        }),
-        _ => Ok(default),
-    }
+    dict_value(d, "bridge parameter", key, default)
 }
 
 /// `BridgeParams` from the dict of `railwind.bridge.Bridge` (missing keys: defaults).

@@ -19,6 +19,22 @@ fn to_py(error: railcore::Error) -> PyErr {
     PyValueError::new_err(error.to_string())
 }
 
+/// The value of `key` in a parameter dict from Python, or `default` when it is missing or
+/// `None`; a value of the wrong type is a `ValueError` naming `what` and the key.
+fn dict_value<'py, T: FromPyObjectOwned<'py>>(
+    d: &Bound<'py, pyo3::types::PyDict>,
+    what: &str,
+    key: &str,
+    default: T,
+) -> PyResult<T> {
+    match d.get_item(key)? {
+        Some(v) if !v.is_none() => v
+            .extract::<T>()
+            .map_err(|_| PyValueError::new_err(format!("{what} {key} has the wrong type: {v}"))),
+        _ => Ok(default),
+    }
+}
+
 /// A name from Python mapped through a table, or a `ValueError` listing the choices.
 fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
     table

@@ -23,7 +23,7 @@ use railcore::wind::synthesis::Hold;
 use crate::bridge::{params as bridge_params, to_py_solver};
 use crate::contact::import as import_profile;
 use crate::vehicle::{dof_set, params as vehicle_params};
-use crate::{pick, to_py};
+use crate::{dict_value, pick, to_py};
 
 type ProfileIn<'py> = (
     String,
@@ -38,12 +38,7 @@ fn item<'py, T: FromPyObjectOwned<'py>>(
     key: &str,
     default: T,
 ) -> PyResult<T> {
-    match d.get_item(key)? {
-        Some(v) if !v.is_none() => v.extract::<T>().map_err(|_| {
-            pyo3::exceptions::PyValueError::new_err(format!("{key} has the wrong type: {v}"))
-        }),
-        _ => Ok(default),
-    }
+    dict_value(d, "setting", key, default)
 }
 
 fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
