@@ -190,6 +190,8 @@ pub struct CoupledSystem<'a> {
     static_mode: bool,
     /// The steady-rolling velocities the static step holds (wheelset spins), if known.
     static_velocity: Vec<f64>,
+    /// Rows of the reported span's mid-span displacement (fixed: computed once).
+    midspan: RailRows,
 }
 
 impl<'a> CoupledSystem<'a> {
@@ -227,6 +229,8 @@ impl<'a> CoupledSystem<'a> {
         )?;
         let linear = LinearSystem::from_blocks(vec![vehicle_block, bridge.modal_block()])?;
         let wheelsets = std::array::from_fn(|i| wheelset_dofs(vehicle, i));
+        let mut midspan = RailRows::default();
+        bridge.midspan_rows(params.report_span, &mut midspan)?;
         Ok(Self {
             vehicle,
             bridge,
@@ -242,6 +246,7 @@ impl<'a> CoupledSystem<'a> {
             dt_hint: 0.0,
             static_mode: false,
             static_velocity: Vec::new(),
+            midspan,
         })
     }
 
@@ -851,9 +856,7 @@ impl CoupledSystem<'_> {
             row.push(w.force[1]);
             row.push(ws.y);
         }
-        let mut axis = RailRows::default();
-        self.bridge
-            .midspan_rows(self.params.report_span, &mut axis)?;
+        let axis = &self.midspan;
         let o = self.nv + axis.offset;
         for x in [q, a] {
             row.push(dot(&axis.vertical, &x[o..]));
