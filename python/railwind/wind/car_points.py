@@ -19,7 +19,7 @@ from railwind.errors import ConfigError
 from railwind.wind.coherence import running_coherence
 from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, static_loads
 from railwind.wind.spectra import DEFAULT_DECAY, running_spectrum
-from railwind.wind.synthesis import SynthesisGrid, derive_seed, synthesize_points
+from railwind.wind.synthesis import SynthesisGrid, derive_seed, on_lines, synthesize_points
 
 
 def load_points(count: int, L: float) -> NDArray[np.float64]:
@@ -67,12 +67,7 @@ def car_point_processes(
     lines = grid.frequencies
     x = load_points(points, L)
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
-    coarse = np.geomspace(lines[0], lines[-1], 240)
-    psd = np.exp(
-        np.interp(
-            np.log(lines), np.log(coarse), np.log(running_spectrum(component, coarse, **flow))
-        )
-    )
+    psd = on_lines(lambda n: running_spectrum(component, n, **flow), lines)
     coh_n = np.geomspace(lines[0], lines[-1], int(coherence_frequencies))
     gaps = np.abs(x[:, None] - x[None, :])
     coh = running_coherence(component, coh_n[:, None, None], gaps[None], L=L, **flow)

@@ -215,6 +215,13 @@ def hold(
     return native(_railcore.hold, arr, dt_w, dt, count, mode)
 
 
+def on_lines(spectrum, lines: NDArray[np.float64], points: int = 240) -> NDArray[np.float64]:
+    """``spectrum(n)`` on the synthesis ``lines`` (Hz): the spectra are smooth in log-log, so
+    they are evaluated on ``points`` log-spaced frequencies and interpolated in log-log."""
+    coarse = np.geomspace(lines[0], lines[-1], int(points))
+    return np.exp(np.interp(np.log(lines), np.log(coarse), np.log(spectrum(coarse))))
+
+
 def car_load_processes(
     *,
     U: float,
@@ -241,15 +248,15 @@ def car_load_processes(
     """
     grid = SynthesisGrid.of(dt_w, duration)
     lines = grid.frequencies
-    # The spectra are smooth in log-log: evaluate on a coarse log grid, interpolate to the lines.
-    coarse = np.geomspace(lines[0], lines[-1], int(grid_points))
     out = {"time": grid.time, "n": lines}
     for comp in ("u", "w"):
         flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
-        target = running_spectrum(comp, coarse, **flow)
-        if scf:
-            target = target * spanwise_correlation(comp, coarse, L=L, form=form, **flow)
-        psd = np.exp(np.interp(np.log(lines), np.log(coarse), np.log(target)))
+
+        def target(n, comp=comp, flow=flow):
+            s = running_spectrum(comp, n, **flow)
+            return s * spanwise_correlation(comp, n, L=L, form=form, **flow) if scf else s
+
+        psd = on_lines(target, lines, int(grid_points))
         out[f"psd_{comp}"] = psd
         out[comp] = native(
             _railcore.synthesize,
