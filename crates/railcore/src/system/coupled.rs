@@ -1,167 +1,31 @@
-//! The coupled car–track–bridge system (design: `docs/coupling.md`): one car of
-//! [`crate::vehicle`] running at constant speed over the modal [`crate::bridge`], its four
-//! wheelsets meeting the two rails through [`crate::contact`], the rails following the deck
-//! with the [`crate::track`] irregularities, and wind loads on the car body and the deck held
-//! between their samples (physics §9). It implements [`Model`] for the [`crate::solver`].
-//!
-//! Owns [`SystemParams`], [`WindLoads`], [`CoupledSystem`] and the channel layout of a run
-//! ([`Channels`]); [`simulate`] chains the static equilibrium and the time integration and
-//! keeps what was computed when a run stops early. It touches the other modules only
-//! through their public APIs.
-//!
-//! State: `q = [q_vehicle ; q_bridge]`, the vehicle's DOFs then the bridge's modal
-//! coordinates. Track axes: x forward, y to the left, z up; the bridge starts at x = 0.
-
-use std::ops::ControlFlow;
+//! The coupled system the solver advances ([`CoupledSystem`]): the car's linear matrices
+//! and the bridge's modal block, plus the nonlinear forces — suspension nonlinearities,
+//! wheel–rail contact of the four wheelsets against rails that follow the deck and the
+//! irregularities, and the held wind loads. The contact tangent is a finite difference in
+//! each wheelset's 11 contact coordinates, cached for a few steps.
 
 use crate::bridge::{Bridge, Rail, RailRows};
 use crate::contact::{RailPair, RailState, WheelsetContact, WheelsetForces, WheelsetState};
 use crate::error::{Error, Result, all_finite, positive};
-use crate::solver::generalized_alpha::{Options, StepState, integrate};
-use crate::solver::model::{Block, LinearSystem, Matrix, Model, SparseRow, Tangent};
-use crate::solver::statics::{StaticOptions, static_equilibrium};
+use crate::solver::model::{Block, LinearSystem, Model, SparseRow, Tangent};
 use crate::track::{Irregularity, RailIrregularity};
-use crate::vehicle::{Body, CarBodyLoad, GRAVITY, Motion, Vehicle};
-use crate::wind::synthesis::Hold;
+use crate::vehicle::{Body, CarBodyLoad, Motion, Vehicle};
 
-/// Number of wheelsets of a car.
-const WHEELSETS: usize = 4;
+use super::{SystemParams, WHEELSETS, WindLoads};
+
 /// Contact coordinates per wheelset: wheelset y, z, roll, yaw, pitch; left rail y, z, roll;
 /// right rail y, z, roll.
 const R: usize = 11;
 
-/// Settings of a coupled run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SystemParams {
-    /// Running speed V, m/s.
-    pub speed: f64,
-    /// Position of the car-body centre at t = 0, m (negative: on the approach track).
-    pub x_start: f64,
-    /// Wheel lift above its rail that stops a run as derailed, m.
-    pub derailment_lift: f64,
-    /// Span whose mid-span response is recorded.
-    pub report_span: usize,
-    /// Height of the car-body floor above the rail top, m [default, assumed: 1.26 m].
-    pub floor_height: f64,
-    /// Length over which the irregularities fade in ahead of the car's starting position, m:
-    /// the static step sees perfect track and the car runs smoothly onto the irregular one
-    /// [default, assumed: 20 m].
-    pub irregularity_ramp: f64,
-    /// Time over which the wind loads fade in from t = 0, s: the static step carries gravity
-    /// only (a steady side force would be held by the flanges alone, as creep forces need
-    /// motion), and the running car takes up the wind smoothly on the approach
-    /// [default, assumed: 0.5 s].
-    pub wind_ramp: f64,
-    /// Steps between refreshes of the finite-difference contact tangent (a slightly stale
-    /// tangent only slows Newton down, it does not change the converged state).
-    pub tangent_refresh: usize,
-}
-
-impl Default for SystemParams {
-    fn default() -> Self {
-        Self {
-            speed: 60.0,
-            x_start: -60.0,
-            derailment_lift: 0.025,
-            report_span: 0,
-            floor_height: 1.26,
-            irregularity_ramp: 20.0,
-            wind_ramp: 0.5,
-            tangent_refresh: 10,
-        }
-    }
-}
-
-/// Wind loads sampled every `dt_w` (s) from t = 0, held in between (physics §9).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct WindLoads {
-    pub dt_w: f64,
-    pub hold: Hold,
-    /// Car-body loads about its CG (track axes), one per sample.
-    pub car: Vec<CarBodyLoad>,
-    /// Modal forces of the deck loads, `samples × n_modes` row-major (may be empty).
-    pub deck: Vec<f64>,
-}
-
-impl WindLoads {
-    /// Weights `(j0, j1, w1)`: the held value is `(1 − w1)·s[j0] + w1·s[j1]`.
-    fn weights(&self, t: f64, samples: usize) -> (usize, usize, f64) {
-        let last = samples - 1;
-        let u = (t / self.dt_w).max(0.0);
-        let j = (u.floor() as usize).min(last);
-        match self.hold {
-            Hold::ZeroOrder => (j, j, 0.0),
-            Hold::Linear if j < last => (j, j + 1, u - j as f64),
-            Hold::Linear => (last, last, 0.0),
-        }
-    }
-
-    fn check(&self, n_modes: usize) -> Result<()> {
-        positive("wind.dt_w", self.dt_w)?;
-        if self.car.is_empty() {
-            return Err(Error::ShapeMismatch {
-                name: "wind.car",
-                found: 0,
-                expected: 1,
-            });
-        }
-        if !self.deck.is_empty() && self.deck.len() != self.car.len() * n_modes {
-            return Err(Error::ShapeMismatch {
-                name: "wind.deck",
-                found: self.deck.len(),
-                expected: self.car.len() * n_modes,
-            });
-        }
-        all_finite("wind.deck", &self.deck)?;
-        for l in &self.car {
-            all_finite("wind.car", &[l.side, l.lift, l.roll, l.pitch, l.yaw])?;
-        }
-        Ok(())
-    }
-}
-
-/// Modal forces (`samples × n_modes`, row-major) of deck wind loads per unit length given
-/// at the bridge's deck nodes (`samples × nodes` each: drag N/m along +y, lift N/m along +z,
-/// moment N·m/m about +x), for [`WindLoads::deck`].
-pub fn deck_modal_forces(
-    bridge: &Bridge,
-    drag: &[f64],
-    lift: &[f64],
-    moment: &[f64],
-    samples: usize,
-) -> Result<Vec<f64>> {
-    let nodes = bridge.deck_nodes().len();
-    for (name, a) in [
-        ("deck_drag", drag),
-        ("deck_lift", lift),
-        ("deck_moment", moment),
-    ] {
-        if a.len() != samples * nodes {
-            return Err(Error::ShapeMismatch {
-                name,
-                found: a.len(),
-                expected: samples * nodes,
-            });
-        }
-    }
-    let p = bridge.n_modes();
-    let mut out = vec![0.0; samples * p];
-    for (j, chunk) in out.chunks_exact_mut(p).enumerate() {
-        let at = j * nodes..(j + 1) * nodes;
-        bridge.wind_modal_forces(&drag[at.clone()], &lift[at.clone()], &moment[at], chunk)?;
-    }
-    Ok(out)
-}
-
 /// One wheelset's DOF indices (y, z, roll, pitch, yaw; x if the set has it).
 #[derive(Debug, Clone, Copy)]
-struct WheelsetDofs {
-    x: Option<usize>,
-    y: usize,
-    z: usize,
-    roll: usize,
-    pitch: usize,
-    yaw: usize,
+pub(super) struct WheelsetDofs {
+    pub(super) x: Option<usize>,
+    pub(super) y: usize,
+    pub(super) z: usize,
+    pub(super) roll: usize,
+    pub(super) pitch: usize,
+    pub(super) yaw: usize,
 }
 
 /// The cached contact tangent of one wheelset in its contact coordinates.
@@ -173,25 +37,25 @@ struct ContactTangent {
 
 /// The coupled system, ready for the solver.
 pub struct CoupledSystem<'a> {
-    vehicle: &'a Vehicle,
-    bridge: &'a Bridge,
-    contact: &'a WheelsetContact,
+    pub(super) vehicle: &'a Vehicle,
+    pub(super) bridge: &'a Bridge,
+    pub(super) contact: &'a WheelsetContact,
     irregularity: Option<&'a Irregularity>,
     wind: Option<WindLoads>,
-    params: SystemParams,
-    linear: LinearSystem,
-    nv: usize,
-    wheelsets: [WheelsetDofs; WHEELSETS],
+    pub(super) params: SystemParams,
+    pub(super) linear: LinearSystem,
+    pub(super) nv: usize,
+    pub(super) wheelsets: [WheelsetDofs; WHEELSETS],
     rows: [RailRows; 2],
     tangents: Vec<Option<(f64, ContactTangent)>>,
     dt_hint: f64,
     /// In the static step, springs on the DOFs that nothing holds at rest (wheelset spin,
     /// car-body x): exact, since no force depends on them there (their solution is 0).
-    static_mode: bool,
+    pub(super) static_mode: bool,
     /// The steady-rolling velocities the static step holds (wheelset spins), if known.
-    static_velocity: Vec<f64>,
+    pub(super) static_velocity: Vec<f64>,
     /// Rows of the reported span's mid-span displacement (fixed: computed once).
-    midspan: RailRows,
+    pub(super) midspan: RailRows,
 }
 
 impl<'a> CoupledSystem<'a> {
@@ -261,7 +125,7 @@ impl<'a> CoupledSystem<'a> {
     }
 
     /// The wheelset's state relative to its nominal centred position (from `q`, `v`).
-    fn wheelset_state(&self, i: usize, q: &[f64], v: &[f64]) -> WheelsetState {
+    pub(super) fn wheelset_state(&self, i: usize, q: &[f64], v: &[f64]) -> WheelsetState {
         let d = self.wheelsets[i];
         WheelsetState {
             y: q[d.y],
@@ -533,7 +397,7 @@ impl CoupledSystem<'_> {
     /// Initial velocities of steady rolling at the static state `q`: each wheelset spins at
     /// the rate at which its longitudinal creep forces have no moment about the axle (its
     /// rolling radius at the static contact differs from r0 by the approach and the profile).
-    fn steady_rolling(&mut self, q: &[f64]) -> Result<Vec<f64>> {
+    pub(super) fn steady_rolling(&mut self, q: &[f64]) -> Result<Vec<f64>> {
         let mut v = vec![0.0; q.len()];
         for i in 0..WHEELSETS {
             let pitch = self.wheelsets[i].pitch;
@@ -621,258 +485,14 @@ fn perturb(
     true
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-// ---------------------------------------------------------------------------------------
-// Channels and the run
-// ---------------------------------------------------------------------------------------
-
-/// How a run ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Status {
-    Completed,
-    /// A wheel lifted more than the limit at `time` (s).
-    Derailed {
-        time: f64,
-        wheel: usize,
-        lift: f64,
-    },
-    /// The solver or the contact failed; what was recorded before is kept.
-    Failed(Error),
-}
-
-/// The recorded time histories: `names[k]` with `values[k]`, all sampled at `time`.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct Channels {
-    pub names: Vec<String>,
-    pub units: Vec<&'static str>,
-    pub time: Vec<f64>,
-    pub values: Vec<Vec<f64>>,
-}
-
-impl Channels {
-    fn layout() -> Self {
-        let mut c = Channels::default();
-        let mut add = |name: String, unit: &'static str| {
-            c.names.push(name);
-            c.units.push(unit);
-            c.values.push(Vec::new());
-        };
-        for axis in ["lateral", "vertical"] {
-            add(format!("carbody_{axis}_acc"), "m/s2");
-            for b in 0..2 {
-                add(format!("floor_{axis}_acc_bogie{b}"), "m/s2");
-            }
-        }
-        for w in 0..WHEELSETS {
-            for side in ["left", "right"] {
-                add(format!("P_w{w}_{side}"), "N");
-                add(format!("Q_w{w}_{side}"), "N");
-                add(format!("lift_w{w}_{side}"), "m");
-            }
-            add(format!("wheelset_lateral_force_w{w}"), "N");
-            add(format!("wheelset_lateral_disp_w{w}"), "m");
-        }
-        for quantity in ["disp", "acc"] {
-            for axis in ["vertical", "lateral"] {
-                let unit = if quantity == "disp" { "m" } else { "m/s2" };
-                add(format!("midspan_{axis}_{quantity}"), unit);
-            }
-        }
-        c
-    }
-
-    /// The values of channel `name`.
-    pub fn get(&self, name: &str) -> Option<&[f64]> {
-        self.names
-            .iter()
-            .position(|n| n == name)
-            .map(|k| &self.values[k][..])
-    }
-}
-
-/// Settings of [`simulate`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RunOptions {
-    pub integrator: Options,
-    pub statics: StaticOptions,
-    /// Integration steps.
-    pub n_steps: usize,
-    /// Record every `record_every` steps.
-    pub record_every: usize,
-}
-
-/// What a run produced.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RunResult {
-    pub status: Status,
-    pub channels: Channels,
-    /// Max |acceleration| over the DOFs at the static equilibrium, m/s² (or rad/s²).
-    pub residual_acceleration: f64,
-    pub static_iterations: usize,
-    pub steps: usize,
-    pub newton_iterations: usize,
-}
-
-/// Static equilibrium under gravity and the loads at t = 0, then `n_steps` steps of the
-/// integrator, recording the channels. A derailment or a failure stops the run and keeps
-/// the channels recorded so far; only errors before the first step are returned as `Err`.
-pub fn simulate(system: &mut CoupledSystem<'_>, options: &RunOptions) -> Result<RunResult> {
-    system.set_step(options.integrator.dt);
-    let n = system.n_dof();
-    let mut q0 = vec![0.0; n];
-    let axle_load = system.vehicle.total_mass() * GRAVITY / 4.0;
-    let z0 = system.contact.static_approach(axle_load)?;
-    for d in system.wheelsets {
-        q0[d.z] = z0;
-    }
-    // Equilibrium and steady rolling depend on each other through the creep forces:
-    // alternate them (the second pass changes the state by round-off).
-    let mut statics = None;
-    let mut v0 = vec![0.0; n];
-    for _ in 0..3 {
-        system.static_mode = true;
-        system.static_velocity = v0.clone();
-        let solved = static_equilibrium(system, &q0, 0.0, &options.statics);
-        system.static_mode = false;
-        system.static_velocity.clear();
-        let solved = solved?;
-        v0 = system.steady_rolling(&solved.q)?;
-        q0.clone_from(&solved.q);
-        statics = Some(solved);
-    }
-    let Some(statics) = statics else {
-        unreachable!("the loop above runs three times")
-    };
-    let residual_acceleration = residual_acceleration(system, &statics.q, &v0)?;
-    let mut channels = Channels::layout();
-    let record_every = options.record_every.max(1);
-    let mut status = Status::Completed;
-    let limit = system.params.derailment_lift;
-    let outcome = integrate(
-        system,
-        &statics.q,
-        &v0,
-        0.0,
-        options.n_steps,
-        &options.integrator,
-        |model, state| {
-            if state.step % record_every != 0 {
-                return ControlFlow::Continue(());
-            }
-            match model.record(state, &mut channels) {
-                Ok(Some((wheel, lift))) if lift > limit => {
-                    status = Status::Derailed {
-                        time: state.t,
-                        wheel,
-                        lift,
-                    };
-                    ControlFlow::Break(())
-                }
-                Ok(_) => ControlFlow::Continue(()),
-                Err(error) => {
-                    status = Status::Failed(error);
-                    ControlFlow::Break(())
-                }
-            }
-        },
-    );
-    let (steps, newton_iterations) = match outcome {
-        Ok(summary) => (summary.steps, summary.total_iterations),
-        Err(error) => {
-            status = Status::Failed(error);
-            (channels.time.len() * record_every, 0)
-        }
-    };
-    Ok(RunResult {
-        status,
-        channels,
-        residual_acceleration,
-        static_iterations: statics.iterations,
-        steps,
-        newton_iterations,
-    })
-}
-
-/// `max |M⁻¹ (f − K q)|` at rest: how far the static state is from equilibrium.
-fn residual_acceleration(system: &mut CoupledSystem<'_>, q: &[f64], v: &[f64]) -> Result<f64> {
-    let n = system.n_dof();
-    let (mut f, mut kq, mut cv) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    system.force(0.0, q, v, &mut f, None)?;
-    system.linear.apply(Matrix::Stiffness, q, &mut kq);
-    system.linear.apply(Matrix::Damping, v, &mut cv);
-    for (k, c) in kq.iter_mut().zip(&cv) {
-        *k += c;
-    }
-    let mass = system.linear.to_dense(Matrix::Mass);
-    // M is diagonal for both blocks of this system (principal axes, modal mass 1).
-    let worst = (0..n)
-        .map(|i| ((f[i] - kq[i]) / mass[i * n + i]).abs())
-        .fold(0.0, f64::max);
-    Ok(worst)
-}
-
 impl CoupledSystem<'_> {
-    /// Appends one sample of every channel; returns the largest wheel lift (wheel index,
-    /// lift in m) for the derailment check.
-    fn record(
-        &self,
-        state: &StepState<'_>,
-        channels: &mut Channels,
-    ) -> Result<Option<(usize, f64)>> {
-        let (t, q, v, a) = (state.t, state.q, state.v, state.a);
-        let mut row: Vec<f64> = Vec::with_capacity(channels.names.len());
-        let h_cg = self.vehicle.params.carbody.cg_height;
-        let h_floor = self.params.floor_height;
-        let cg = self.vehicle.carbody_acceleration([0.0, 0.0, h_cg], a);
-        let floors = [0, 1].map(|b| {
-            self.vehicle
-                .carbody_acceleration([self.vehicle.bogie_offset(b), 0.0, h_floor], a)
-        });
-        for axis in [1, 2] {
-            row.push(cg[axis]);
-            row.extend(floors.iter().map(|acc| acc[axis]));
-        }
-        let mut worst: Option<(usize, f64)> = None;
-        let mut rows = [RailRows::default(), RailRows::default()];
-        for i in 0..WHEELSETS {
-            let ws = self.wheelset_state(i, q, v);
-            let rails = self.rail_pair(i, t, q, v, &mut rows);
-            let w = self.contact.evaluate(&ws, &rails)?;
-            let b0 = self.vehicle.params.wheelset.contact_semi_span;
-            for (k, (wheel, rail, side)) in
-                [(&w.left, rails.left, 1.0), (&w.right, rails.right, -1.0)]
-                    .into_iter()
-                    .enumerate()
-            {
-                let lift = ws.z + side * b0 * ws.roll - rail.z;
-                row.extend([wheel.vertical, wheel.lateral, lift]);
-                if worst.is_none_or(|(_, l)| lift > l) {
-                    worst = Some((2 * i + k, lift));
-                }
-            }
-            row.push(w.force[1]);
-            row.push(ws.y);
-        }
-        let axis = &self.midspan;
-        let o = self.nv + axis.offset;
-        for x in [q, a] {
-            row.push(dot(&axis.vertical, &x[o..]));
-            row.push(dot(&axis.lateral, &x[o..]));
-        }
-        all_finite("channels", &row)?;
-        channels.time.push(t);
-        for (values, x) in channels.values.iter_mut().zip(row) {
-            values.push(x);
-        }
-        Ok(worst)
-    }
-
     /// Rail states under wheelset `i` at time `t` (bridge motion plus irregularity), with
     /// the bridge rows of the two rails left in `rows` (empty off the bridge).
-    fn rail_pair(
+    pub(super) fn rail_pair(
         &self,
         i: usize,
         t: f64,

@@ -1,0 +1,117 @@
+//! The recorded time histories of a run ([`Channels`]): car-body accelerations at the CG
+//! and on the floor above the bogies, wheel–rail forces and lifts, wheelset lateral force
+//! and displacement, and the mid-span response of the reported span.
+
+use crate::error::{Result, all_finite};
+use crate::solver::generalized_alpha::StepState;
+
+use super::coupled::dot;
+use super::{CoupledSystem, WHEELSETS};
+use crate::bridge::RailRows;
+
+/// The recorded time histories: `names[k]` with `values[k]`, all sampled at `time`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Channels {
+    pub names: Vec<String>,
+    pub units: Vec<&'static str>,
+    pub time: Vec<f64>,
+    pub values: Vec<Vec<f64>>,
+}
+
+impl Channels {
+    pub(super) fn layout() -> Self {
+        let mut c = Channels::default();
+        let mut add = |name: String, unit: &'static str| {
+            c.names.push(name);
+            c.units.push(unit);
+            c.values.push(Vec::new());
+        };
+        for axis in ["lateral", "vertical"] {
+            add(format!("carbody_{axis}_acc"), "m/s2");
+            for b in 0..2 {
+                add(format!("floor_{axis}_acc_bogie{b}"), "m/s2");
+            }
+        }
+        for w in 0..WHEELSETS {
+            for side in ["left", "right"] {
+                add(format!("P_w{w}_{side}"), "N");
+                add(format!("Q_w{w}_{side}"), "N");
+                add(format!("lift_w{w}_{side}"), "m");
+            }
+            add(format!("wheelset_lateral_force_w{w}"), "N");
+            add(format!("wheelset_lateral_disp_w{w}"), "m");
+        }
+        for quantity in ["disp", "acc"] {
+            for axis in ["vertical", "lateral"] {
+                let unit = if quantity == "disp" { "m" } else { "m/s2" };
+                add(format!("midspan_{axis}_{quantity}"), unit);
+            }
+        }
+        c
+    }
+
+    /// The values of channel `name`.
+    pub fn get(&self, name: &str) -> Option<&[f64]> {
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|k| &self.values[k][..])
+    }
+}
+
+impl CoupledSystem<'_> {
+    /// Appends one sample of every channel; returns the largest wheel lift (wheel index,
+    /// lift in m) for the derailment check.
+    pub(super) fn record(
+        &self,
+        state: &StepState<'_>,
+        channels: &mut Channels,
+    ) -> Result<Option<(usize, f64)>> {
+        let (t, q, v, a) = (state.t, state.q, state.v, state.a);
+        let mut row: Vec<f64> = Vec::with_capacity(channels.names.len());
+        let h_cg = self.vehicle.params.carbody.cg_height;
+        let h_floor = self.params.floor_height;
+        let cg = self.vehicle.carbody_acceleration([0.0, 0.0, h_cg], a);
+        let floors = [0, 1].map(|b| {
+            self.vehicle
+                .carbody_acceleration([self.vehicle.bogie_offset(b), 0.0, h_floor], a)
+        });
+        for axis in [1, 2] {
+            row.push(cg[axis]);
+            row.extend(floors.iter().map(|acc| acc[axis]));
+        }
+        let mut worst: Option<(usize, f64)> = None;
+        let mut rows = [RailRows::default(), RailRows::default()];
+        for i in 0..WHEELSETS {
+            let ws = self.wheelset_state(i, q, v);
+            let rails = self.rail_pair(i, t, q, v, &mut rows);
+            let w = self.contact.evaluate(&ws, &rails)?;
+            let b0 = self.vehicle.params.wheelset.contact_semi_span;
+            for (k, (wheel, rail, side)) in
+                [(&w.left, rails.left, 1.0), (&w.right, rails.right, -1.0)]
+                    .into_iter()
+                    .enumerate()
+            {
+                let lift = ws.z + side * b0 * ws.roll - rail.z;
+                row.extend([wheel.vertical, wheel.lateral, lift]);
+                if worst.is_none_or(|(_, l)| lift > l) {
+                    worst = Some((2 * i + k, lift));
+                }
+            }
+            row.push(w.force[1]);
+            row.push(ws.y);
+        }
+        let axis = &self.midspan;
+        let o = self.nv + axis.offset;
+        for x in [q, a] {
+            row.push(dot(&axis.vertical, &x[o..]));
+            row.push(dot(&axis.lateral, &x[o..]));
+        }
+        all_finite("channels", &row)?;
+        channels.time.push(t);
+        for (values, x) in channels.values.iter_mut().zip(row) {
+            values.push(x);
+        }
+        Ok(worst)
+    }
+}

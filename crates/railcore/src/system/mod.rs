@@ -1,0 +1,30 @@
+//! The coupled car–track–bridge system (design: `docs/coupling.md`): one car of
+//! [`crate::vehicle`] running at constant speed over the modal [`crate::bridge`], its four
+//! wheelsets meeting the two rails through [`crate::contact`], the rails following the deck
+//! with the [`crate::track`] irregularities, and wind loads on the car body and the deck held
+//! between their samples (physics §9).
+//!
+//! - [`params`]: the settings of a coupled run ([`SystemParams`]);
+//! - [`wind_loads`]: the held wind loads on car and deck ([`WindLoads`]);
+//! - [`coupled`]: the system the solver advances ([`CoupledSystem`], a [`crate::solver::Model`]);
+//! - [`channels`]: the recorded time histories ([`Channels`]);
+//! - [`run`]: static equilibrium, steady rolling and the time integration ([`simulate`]).
+//!
+//! State: `q = [q_vehicle ; q_bridge]`, the vehicle's DOFs then the bridge's modal
+//! coordinates. Track axes: x forward, y to the left, z up; the bridge starts at x = 0.
+//! The submodules touch the rest of railcore only through its public APIs.
+
+pub mod channels;
+pub mod coupled;
+pub mod params;
+pub mod run;
+pub mod wind_loads;
+
+pub use channels::Channels;
+pub use coupled::CoupledSystem;
+pub use params::SystemParams;
+pub use run::{Equilibrium, RunOptions, RunResult, Status, equilibrium, simulate, simulate_from};
+pub use wind_loads::{WindLoads, deck_modal_forces};
+
+/// Number of wheelsets of a car.
+pub const WHEELSETS: usize = 4;

@@ -1,0 +1,89 @@
+//! Wind loads on the car body and the deck, sampled every `dt_w` and held in between
+//! (physics §9), and the reduction of nodal deck loads to modal forces. Touches
+//! [`crate::bridge`] (modal forces) and [`crate::vehicle::CarBodyLoad`] only.
+
+use crate::bridge::Bridge;
+use crate::error::{Error, Result, all_finite, positive};
+use crate::vehicle::CarBodyLoad;
+use crate::wind::synthesis::Hold;
+
+/// Wind loads sampled every `dt_w` (s) from t = 0, held in between (physics §9).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WindLoads {
+    pub dt_w: f64,
+    pub hold: Hold,
+    /// Car-body loads about its CG (track axes), one per sample.
+    pub car: Vec<CarBodyLoad>,
+    /// Modal forces of the deck loads, `samples × n_modes` row-major (may be empty).
+    pub deck: Vec<f64>,
+}
+
+impl WindLoads {
+    /// Weights `(j0, j1, w1)`: the held value is `(1 − w1)·s[j0] + w1·s[j1]`.
+    pub(super) fn weights(&self, t: f64, samples: usize) -> (usize, usize, f64) {
+        let last = samples - 1;
+        let u = (t / self.dt_w).max(0.0);
+        let j = (u.floor() as usize).min(last);
+        match self.hold {
+            Hold::ZeroOrder => (j, j, 0.0),
+            Hold::Linear if j < last => (j, j + 1, u - j as f64),
+            Hold::Linear => (last, last, 0.0),
+        }
+    }
+
+    pub(super) fn check(&self, n_modes: usize) -> Result<()> {
+        positive("wind.dt_w", self.dt_w)?;
+        if self.car.is_empty() {
+            return Err(Error::ShapeMismatch {
+                name: "wind.car",
+                found: 0,
+                expected: 1,
+            });
+        }
+        if !self.deck.is_empty() && self.deck.len() != self.car.len() * n_modes {
+            return Err(Error::ShapeMismatch {
+                name: "wind.deck",
+                found: self.deck.len(),
+                expected: self.car.len() * n_modes,
+            });
+        }
+        all_finite("wind.deck", &self.deck)?;
+        for l in &self.car {
+            all_finite("wind.car", &[l.side, l.lift, l.roll, l.pitch, l.yaw])?;
+        }
+        Ok(())
+    }
+}
+
+/// Modal forces (`samples × n_modes`, row-major) of deck wind loads per unit length given
+/// at the bridge's deck nodes (`samples × nodes` each: drag N/m along +y, lift N/m along +z,
+/// moment N·m/m about +x), for [`WindLoads::deck`].
+pub fn deck_modal_forces(
+    bridge: &Bridge,
+    drag: &[f64],
+    lift: &[f64],
+    moment: &[f64],
+    samples: usize,
+) -> Result<Vec<f64>> {
+    let nodes = bridge.deck_nodes().len();
+    for (name, a) in [
+        ("deck_drag", drag),
+        ("deck_lift", lift),
+        ("deck_moment", moment),
+    ] {
+        if a.len() != samples * nodes {
+            return Err(Error::ShapeMismatch {
+                name,
+                found: a.len(),
+                expected: samples * nodes,
+            });
+        }
+    }
+    let p = bridge.n_modes();
+    let mut out = vec![0.0; samples * p];
+    for (j, chunk) in out.chunks_exact_mut(p).enumerate() {
+        let at = j * nodes..(j + 1) * nodes;
+        bridge.wind_modal_forces(&drag[at.clone()], &lift[at.clone()], &moment[at], chunk)?;
+    }
+    Ok(out)
+}
