@@ -44,6 +44,9 @@ def test_assignments_parse_as_toml_values():
         ("[solver]\ndt = 0.0003\n", "integer multiple"),
         ("[track]\nwavelength_min = 90.0\n", "wavelength_max"),
         ("[run\n", "not valid TOML"),
+        ("[wind]\nload_points = 0\n", "wind.load_points = 0"),
+        ("[wind]\nload_points = 2.5\n", "wind.load_points = 2.5"),
+        ("[wind]\ncar_load_model = 'strips'\n", "wind.car_load_model = 'strips'"),
     ],
 )
 def test_bad_files_name_the_field(tmp_path, text, needle):

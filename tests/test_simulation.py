@@ -6,10 +6,15 @@ import json
 import h5py
 import numpy as np
 import pytest
+from scipy.signal import welch
 from typer.testing import CliRunner
 
 import railwind
+import railwind.wind as w
+from railwind import simulation
 from railwind.cli import app
+from railwind.simulation import car_body_loads
+from railwind.vehicle import VehicleParams
 
 SHORT = {
     "bridge.spans": 1,
@@ -48,9 +53,9 @@ def test_short_crossing_completes_from_a_tight_equilibrium(runs):
     # the static state (gravity only: the wind fades in from t = 0) carries the weight evenly
     mass = 47800.0 + 2 * 3500.0 + 4 * 1800.0
     ch = runs[True].channels
-    for w in range(4):
+    for k in range(4):
         for side in ("left", "right"):
-            assert ch[f"P_w{w}_{side}"][0] == pytest.approx(mass * 9.81 / 8, rel=1e-6)
+            assert ch[f"P_w{k}_{side}"][0] == pytest.approx(mass * 9.81 / 8, rel=1e-6)
     # the wind (along +y, towards the left rail) loads the leeward wheels
     assert np.mean(ch["P_w0_left"]) > np.mean(ch["P_w0_right"]) + 5e3
 
@@ -87,3 +92,109 @@ def test_run_command_writes_its_files(tmp_path):
 def test_bad_override_is_reported_by_name(tmp_path):
     result = CliRunner().invoke(app, ["run", "--out", str(tmp_path), "--set", "wind.UU=3"])
     assert result.exit_code == 2 and "wind.UU" in result.output
+
+
+# -- car loads at N points along the car (wind.car_load_model = "points") ----------------------
+
+#: Bands of the car-load spectrum up to the 10 Hz that Δt_w = 0.05 s carries (physics §9).
+BANDS = [(0.2, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 5.0), (5.0, 9.5)]
+
+
+def _band_psd(x, fs):
+    f, p = welch(x - x.mean(), fs=fs, nperseg=1024)
+    return np.array([p[(f > lo) & (f < hi)].mean() for lo, hi in BANDS])
+
+
+def test_point_loads_side_force_spectrum_converges_to_the_scf_mode():
+    flat = VehicleParams.crh3().flat()
+    base = railwind.Scenario.default()
+    scf_side = car_body_loads(base, flat, 1200.0)[0]
+    reference = _band_psd(scf_side, 1.0 / base.wind.dt_w)
+    errors = {}
+    for points in (1, 4, 16):
+        s = base.with_values({"wind.car_load_model": "points", "wind.load_points": points})
+        loads = car_body_loads(s, flat, 1200.0)
+        assert len(loads) == 5
+        assert loads[0].mean() == pytest.approx(scf_side.mean(), rel=0.01)  # same static load
+        errors[points] = np.abs(_band_psd(loads[0], 1.0 / s.wind.dt_w) / reference - 1.0)
+    # one point is the fully correlated load (no SCF): far above the SCF spectrum at 5-10 Hz
+    assert errors[1][-1] > 0.5
+    assert errors[1].max() > errors[4].max() > errors[16].max()
+    assert errors[16].max() < 0.1, errors[16]
+
+
+def test_point_loads_give_the_yaw_and_pitch_moments_of_their_coherence():
+    flat = VehicleParams.crh3().flat()
+    s = railwind.Scenario.default().with_values({"wind.car_load_model": "points"})
+    _, _, _, pitch, yaw = car_body_loads(s, flat, 300.0)
+    # target: var M = Σ_n Δn g² S_M(n) (1/N²) Σ_ij x_i x_j Coh_M(n, |x_i − x_j|), u and w
+    x = w.load_points(s.wind.load_points, s.wind.car.length)
+    gaps = np.abs(x[:, None] - x[None, :])
+    n = np.linspace(0.005, 10.0, 1000)
+    flow = dict(U=s.wind.U, V=s.run.speed, z=s.wind.z)
+    gains = w.buffeting_gains(s.wind.car, s.wind.U, "wind")
+    target = {}
+    for name, moment in (("side", yaw), ("lift", pitch)):
+        var = 0.0
+        for component, gain in zip("uw", gains[name], strict=True):
+            coh = w.running_coherence(component, n[:, None, None], gaps[None], L=25.0, **flow)
+            couple = np.einsum("i,nij,j->n", x, coh, x) / x.size**2
+            var += (
+                gain**2 * np.sum(w.running_spectrum(component, n, **flow) * couple) * (n[1] - n[0])
+            )
+        target[name] = var**0.5
+        assert moment.std() == pytest.approx(target[name], rel=0.05), name
+        assert abs(moment.mean()) < 1e-6 * moment.std()  # symmetric points: no mean couple
+
+
+def test_a_short_crossing_with_point_loads_completes():
+    s = railwind.Scenario.default().with_values(
+        {**SHORT, "wind.car_load_model": "points", "wind.load_points": 8}
+    )
+    result = railwind.simulate(s, seed=2)
+    assert result.status == "completed", result.summary["detail"]
+    ch = result.channels
+    assert np.mean(ch["P_w0_left"]) > np.mean(ch["P_w0_right"]) + 5e3  # leeward wheels loaded
+    assert 0.0 < result.summary["vehicle"]["carbody_lateral_acc_rms"] < 2.0
+
+
+def test_a_pitch_moment_from_the_loads_shifts_weight_between_the_bogies(monkeypatch):
+    moment = 2.0e5  # N·m about +y (track axes): nose down
+    dt_w = railwind.Scenario.default().wind.dt_w
+
+    def constant_pitch(s, flat, duration):
+        zero = np.zeros(round(duration / dt_w) + 1)
+        return [zero, zero, zero, np.full_like(zero, moment), zero]
+
+    monkeypatch.setattr(simulation, "car_body_loads", constant_pitch)
+    s = railwind.Scenario.default().with_values(
+        {
+            **SHORT,
+            "solver.dt": 5e-4,
+            "run.speed": 20.0,
+            "vehicle.dofs": 42,  # with longitudinal DOFs the traction rods carry no moment away
+            "track.irregularity": "none",
+            "wind.bridge_loads": False,
+        }
+    )
+    result = railwind.simulate(s)
+    assert result.status == "completed", result.summary["detail"]
+    ch = result.channels
+    late = ch["time"] > ch["time"][-1] / 2  # after the 0.5 s fade-in and the body's settling
+    front, rear = (
+        sum(ch[f"P_w{w}_{side}"][late].mean() for w in pair for side in ("left", "right"))
+        for pair in ((0, 1), (2, 3))
+    )
+    # moment balance on the car body: ±ΔF at the bogie pivots ±l_c, ΔF = M / (2 l_c)
+    bogie_distance = VehicleParams.crh3().flat()["geometry.bogie_centre_distance"]
+    assert front - rear == pytest.approx(2 * moment / bogie_distance, rel=0.03)
+
+
+def test_a_wrong_number_of_car_load_arrays_is_rejected(monkeypatch):
+    def four(s, flat, duration):
+        return [np.zeros(round(duration / s.wind.dt_w) + 1)] * 4
+
+    monkeypatch.setattr(simulation, "car_body_loads", four)
+    s = railwind.Scenario.default().with_values({**SHORT, "wind.bridge_loads": False})
+    with pytest.raises(railwind.ConfigError, match=r"car_loads: expected 3 arrays .* got 4"):
+        railwind.simulate(s)

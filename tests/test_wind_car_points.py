@@ -7,6 +7,7 @@ from scipy.signal import welch
 
 import railwind.wind as w
 from railwind import ConfigError
+from railwind.wind.car_points import point_resultant
 
 from conftest import BASE
 
@@ -45,3 +46,20 @@ def test_point_loads_sum_to_the_mean_car_loads():
 def test_bad_point_count_is_rejected():
     with pytest.raises(ConfigError, match="points"):
         w.load_points(0, 25.0)
+
+
+def test_resultant_of_point_loads_about_the_cg():
+    # two segments at x = ∓5 m, only the front one loaded: the CG sees a couple
+    loads = {
+        "time": np.array([0.0]),
+        "x": np.array([-5.0, 5.0]),
+        "side": np.array([[0.0], [100.0]]),
+        "lift": np.array([[0.0], [40.0]]),
+        "roll": np.array([[3.0], [7.0]]),
+    }
+    r = point_resultant(loads, reference_height=0.5, cg_height=2.0, cg_x=1.0)
+    assert r["side"][0] == pytest.approx(100.0)
+    assert r["lift"][0] == pytest.approx(40.0)
+    assert r["roll"][0] == pytest.approx(10.0 - 1.5 * 100.0)  # M_CG = ΣM − (h_CG − h_ref)ΣF_y
+    assert r["yaw"][0] == pytest.approx(4.0 * 100.0)  # nose to leeward
+    assert r["pitch"][0] == pytest.approx(4.0 * 40.0)  # nose up

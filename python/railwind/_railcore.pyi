@@ -217,6 +217,7 @@ def simulate_coupled(
     irregularity: list[NDArray[np.float64]] | None = None,
     wind_dt: float | None = None,
     wind_hold: str = "zero_order",
+    # 3 arrays (side, lift, roll) or 5 (side, lift, roll, pitch, yaw), one sample per wind_dt
     car_loads: list[NDArray[np.float64]] | None = None,
     deck_loads: list[NDArray[np.float64]] | None = None,
 ) -> dict[str, Any]: ...

@@ -45,7 +45,27 @@ class WindSection(Section):
     decay: float = Field(
         7.0, gt=0, description="Davenport decay constant C of u and w [default, assumed; §3.5]"
     )
-    scf: bool = Field(True, description="spanwise correlation functions on the car loads [paper]")
+    scf: bool = Field(
+        True,
+        description="spanwise correlation functions on the car loads [paper]; "
+        "car_load_model 'scf' only",
+    )
+    car_load_model: Literal["scf", "points"] = Field(
+        "scf",
+        description="car loads: 'scf' = one resultant at the CG from the span-averaged "
+        "turbulence, with or without SCFs (§8.2) [paper]; 'points' = load_points loads along "
+        "the car from a multi-point field with the exact running-vehicle coherence (§7.2, §8.3), "
+        "reduced to the CG with yaw and pitch moments: the physical check of the SCFs "
+        "(scf and scf_form do not apply)",
+    )
+    load_points: int = Field(
+        16,
+        ge=1,
+        le=200,
+        description="number of load points along the car (segment centres) with "
+        "car_load_model = 'points', - [default, assumed: 16 points realise J²_u within 0.3 % up "
+        "to 10 Hz]",
+    )
     scf_form: Literal["exact", "exponential", "polynomial"] = Field(
         "exact", description="running-vehicle coherence used in the SCFs (§6)"
     )

@@ -33,6 +33,7 @@ from railwind.scenario import Scenario
 from railwind.track import irregularities, read_csv
 from railwind.vehicle import VehicleParams
 from railwind.wind.car_loads import car_wind_loads
+from railwind.wind.car_points import car_point_wind_loads, point_resultant
 from railwind.wind.deck_loads import deck_wind_loads
 
 PROFILE_PAIRS = {"s1002_uic60": ("s1002", "uic60"), "lma_60n": ("lma", "rail_60n")}
@@ -269,29 +270,50 @@ def _irregularity(s: Scenario, x0: float, x1: float):
     return read_csv(kind)
 
 
-def _wind(s: Scenario, bridge: Bridge, flat: dict[str, float], duration: float) -> dict:
+def car_body_loads(
+    s: Scenario, flat: dict[str, float], duration: float
+) -> list[NDArray[np.float64]]:
+    """The wind loads on the car body about its CG in track axes (x forward, y left = leeward,
+    z up), one sample every ``wind.dt_w`` (s) over ``duration`` (s): ``[side (N), lift (N),
+    roll (N·m)]`` with ``car_load_model = "scf"``, and ``[side, lift, roll, pitch, yaw]``
+    (moments in N·m, right-handed about y and z) with ``"points"``."""
     w = s.wind
-    car = car_wind_loads(
+    common = dict(
         U=w.U,
         V=s.run.speed,
         z=w.z,
         dt_w=w.dt_w,
-        duration=duration + w.dt_w,
+        duration=duration,
         seed=s.run.seed,
-        scf=w.scf,
         car=w.car,
         axes=w.axes,
-        form=w.scf_form,
         terrain=w.terrain,
         C=w.decay,
+    )
+    # Track axes: wind along +y, so overturning to leeward is −M_x; a nose-up pitch is −M_y.
+    if w.car_load_model == "scf":
+        car = car_wind_loads(
+            **common,
+            scf=w.scf,
+            form=w.scf_form,
+            reference_height=w.moment_reference_height,
+            cg_height=flat["carbody.cg_height"],
+        )
+        return [car["side"], car["lift"], -car["roll"]]
+    car = point_resultant(
+        car_point_wind_loads(**common, points=w.load_points),
         reference_height=w.moment_reference_height,
         cg_height=flat["carbody.cg_height"],
     )
-    # Track axes: y to the left = leeward (wind along +y); overturning to leeward is −M_x.
+    return [car["side"], car["lift"], -car["roll"], -car["pitch"], car["yaw"]]
+
+
+def _wind(s: Scenario, bridge: Bridge, flat: dict[str, float], duration: float) -> dict:
+    w = s.wind
     out = {
         "wind_dt": w.dt_w,
         "wind_hold": w.hold,
-        "car_loads": [car["side"], car["lift"], -car["roll"]],
+        "car_loads": car_body_loads(s, flat, duration + w.dt_w),
     }
     if w.bridge_loads:
         deck = deck_wind_loads(

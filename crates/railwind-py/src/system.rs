@@ -6,6 +6,7 @@
 use std::collections::HashMap;
 
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -87,12 +88,47 @@ fn run_options(d: &Bound<'_, PyDict>) -> PyResult<RunOptions> {
     })
 }
 
-/// Car loads `(side, lift, roll)` per sample and the deck loads (samples × nodes each).
+/// Car loads `(side, lift, roll[, pitch, yaw])` per sample and the deck loads (samples ×
+/// nodes each).
 struct WindIn<'py> {
     dt_w: f64,
     hold: String,
-    car: [PyReadonlyArray1<'py, f64>; 3],
+    car: Vec<PyReadonlyArray1<'py, f64>>,
     deck: Option<[PyReadonlyArray2<'py, f64>; 3]>,
+}
+
+/// The car-body loads per sample from 3 arrays `(side, lift, roll)` (the single-point model:
+/// no pitch or yaw) or 5 `(side, lift, roll, pitch, yaw)` (distributed loads), all of one
+/// length.
+fn car_body_loads(arrays: &[PyReadonlyArray1<'_, f64>]) -> PyResult<Vec<CarBodyLoad>> {
+    if arrays.len() != 3 && arrays.len() != 5 {
+        return Err(PyValueError::new_err(format!(
+            "car_loads: expected 3 arrays (side, lift, roll) or 5 (side, lift, roll, pitch, \
+             yaw), got {}",
+            arrays.len()
+        )));
+    }
+    let cols = arrays
+        .iter()
+        .map(|a| a.as_slice())
+        .collect::<Result<Vec<_>, _>>()?;
+    let n = cols[0].len();
+    if let Some(bad) = cols.iter().position(|c| c.len() != n) {
+        return Err(PyValueError::new_err(format!(
+            "car_loads: array {bad} has {} samples, array 0 has {n}",
+            cols[bad].len()
+        )));
+    }
+    let at = |k: usize, j: usize| cols.get(k).map_or(0.0, |c| c[j]);
+    Ok((0..n)
+        .map(|j| CarBodyLoad {
+            side: at(0, j),
+            lift: at(1, j),
+            roll: at(2, j),
+            pitch: at(3, j),
+            yaw: at(4, j),
+        })
+        .collect())
 }
 
 fn wind_loads(w: &WindIn<'_>, bridge: &Bridge) -> PyResult<WindLoads> {
@@ -101,16 +137,7 @@ fn wind_loads(w: &WindIn<'_>, bridge: &Bridge) -> PyResult<WindLoads> {
         &w.hold,
         &[("zero_order", Hold::ZeroOrder), ("linear", Hold::Linear)],
     )?;
-    let [side, lift, roll] = [&w.car[0], &w.car[1], &w.car[2]].map(|a| a.as_slice());
-    let (side, lift, roll) = (side?, lift?, roll?);
-    let car = (0..side.len().min(lift.len()).min(roll.len()))
-        .map(|j| CarBodyLoad {
-            side: side[j],
-            lift: lift[j],
-            roll: roll[j],
-            ..CarBodyLoad::default()
-        })
-        .collect::<Vec<_>>();
+    let car = car_body_loads(&w.car)?;
     let deck = match &w.deck {
         Some([d, l, m]) => deck_modal_forces(
             bridge,
@@ -178,7 +205,7 @@ pub fn simulate_coupled<'py>(
     irregularity: Option<[PyReadonlyArray1<'py, f64>; 5]>,
     wind_dt: Option<f64>,
     wind_hold: &str,
-    car_loads: Option<[PyReadonlyArray1<'py, f64>; 3]>,
+    car_loads: Option<Vec<PyReadonlyArray1<'py, f64>>>,
     deck_loads: Option<[PyReadonlyArray2<'py, f64>; 3]>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let vehicle = Vehicle::new(&vehicle_params(vehicle)?, dof_set(dofs)?).map_err(to_py)?;

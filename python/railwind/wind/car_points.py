@@ -6,7 +6,8 @@ approximation of J_u² (eq 16): it converges to the SCF spectrum as N grows.
 
 The points sit at the centres of N equal segments of the car and move with it; each carries the
 loads of its segment (N, N·m), so that distributed loading also gives the car body yaw and pitch
-moments that the single-point model of the paper does not have.
+moments that the single-point model of the paper does not have. :func:`point_resultant`
+reduces them to the five car-body loads about its centre of gravity.
 """
 
 from __future__ import annotations
@@ -115,3 +116,38 @@ def car_point_wind_loads(
     for name, (g_u, g_w) in buffeting_gains(car, U, axes).items():
         out[name] = share * (mean[name] + g_u * u["values"] + g_w * w["values"])
     return out
+
+
+def point_resultant(
+    loads: dict[str, NDArray[np.float64]],
+    *,
+    reference_height: float = 0.0,
+    cg_height: float = 0.0,
+    cg_x: float = 0.0,
+) -> dict[str, NDArray[np.float64]]:
+    """The point loads of :func:`car_point_wind_loads` reduced to the car-body CG, sampled as
+    they are: ``side`` (N, + leeward), ``lift`` (N, + up), ``roll`` (N·m, + overturning to
+    leeward), ``yaw`` (N·m, + nose turned to leeward) and ``pitch`` (N·m, + nose up), plus
+    ``time``.
+
+    The points lie on the car's centre line at ``x_i`` (m from the car centre, + forward); the
+    CG is at ``cg_x`` (m, same axis) and ``cg_height`` (m above rail top), the coefficients'
+    moment reference at ``reference_height``. Moments about the CG: ``roll = Σ M_i −
+    (h_CG − h_ref) Σ F_y,i`` (physics §7.1), ``yaw = Σ (x_i − x_CG) F_y,i``, ``pitch = Σ (x_i −
+    x_CG) F_z,i``.
+    """
+    arm = float(cg_height) - float(reference_height)
+    if not np.isfinite(arm) or not np.isfinite(cg_x):
+        raise ConfigError(
+            f"cg_height − reference_height and cg_x must be finite, got {arm!r}, {cg_x!r}"
+        )
+    lever = (np.asarray(loads["x"], dtype=np.float64) - float(cg_x))[:, None]
+    side, lift = loads["side"].sum(axis=0), loads["lift"].sum(axis=0)
+    return {
+        "time": loads["time"],
+        "side": side,
+        "lift": lift,
+        "roll": loads["roll"].sum(axis=0) - arm * side,
+        "yaw": (lever * loads["side"]).sum(axis=0),
+        "pitch": (lever * loads["lift"]).sum(axis=0),
+    }
