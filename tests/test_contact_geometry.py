@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from railwind import contact
+from railwind.errors import ConfigError
 
 DATA = Path(__file__).parent / "data"
 EN = DATA / "en15302_conicity"
@@ -44,7 +45,8 @@ def test_lma_on_60n_delta_r_and_conicity_match_the_reference_table(depth, rolled
     at = [int(np.argmin(np.abs(y - k * 1e-3))) for k in range(1, 9)]
     np.testing.assert_allclose(g["delta_r"][at] * 1e3, LMA_DR[depth, rolled], atol=3e-4)
     amps = np.array([1, 2, 3, 4, 5, 6, 8]) * 1e-3
-    tg = contact.equivalent_conicity(y, g["delta_r"], amps)
+    # The README's figures are by harmonic linearisation (its stated method).
+    tg = contact.equivalent_conicity(y, g["delta_r"], amps, method="harmonic")
     np.testing.assert_allclose(tg, LMA_CONICITY[depth, rolled], atol=3e-4)
 
 
@@ -125,25 +127,124 @@ def test_en15302_delta_r_matches_the_benchmark(case):
     assert np.sqrt(np.mean(err**2)) < rms_limit, case
 
 
-@pytest.mark.parametrize("case", ["E1", "E2", "E4", "E9"])
+def _inside(ours, table):
+    return (ours <= table[:, 2] + 1e-9) & (ours >= table[:, 3] - 1e-9)
+
+
+@pytest.mark.parametrize("case", list(EN_CASES))
+def test_en15302_method_reproduces_the_reference_conicity_from_the_reference_delta_r(case):
+    """The conicity method alone: EN 15302 Annex B on the benchmark's own Δr gives its tan γe
+    within 0.007 (the reference's 3 decimals and its coarser sums; E5: 0.0062) and inside the
+    band at every amplitude whose motion stays within the tabulated ±6.8…7.1 mm (the wells of
+    E7/E8 are lopsided, so theirs end at 3.5/4.2 mm)."""
+    dr, tg = _en_reference()
+    y_mm, ref = np.array(dr[case]).T
+    table = tg[case]
+    ours = []
+    for amplitude in table[:, 0]:
+        try:
+            ours.append(contact.equivalent_conicity(y_mm, ref, [amplitude])[0])
+        except ConfigError:
+            break
+    n = len(ours)
+    assert table[n - 1, 0] >= 3.5, (case, n)
+    ours = np.array(ours)
+    assert np.all(_inside(ours, table[:n])), (case, table[:n][~_inside(ours, table[:n]), 0])
+    np.testing.assert_allclose(ours, table[:n, 1], atol=7e-3)
+
+
+#: Amplitudes (mm) at which our E3 conicity leaves the band, and why: Δr jumps (tread to flange
+#: root, and onto the flange) 0.03–0.13 mm before the reference's jumps
+#: (test_en15302_e3_misses_come_from_the_jump_positions_not_the_method).
+E3_MISSES = [2.5, 2.6, 6.8]
+
+
+@pytest.mark.parametrize("case", list(EN_CASES))
 def test_en15302_conicity_is_inside_the_tolerance_band(case):
-    """tan γe within the benchmark's band ±min(0.05, 0.5 tan γe) at ≥ 75 % of the amplitudes
-    1–4 mm, for the cases with equal wheel radii; E1 and E2 lie inside at all of them. The
-    misses: E4 at 1.8–2.2 mm (our conicity rises 0.4 mm of amplitude earlier than the
-    reference's step), E9 at 2.2–2.8 mm (0.150–0.153 against an upper limit of 0.134–0.149).
-    E5–E8 need the standard's treatment of unequal radii, which the sources do not give
-    (docs/contact.md)."""
+    """Our Δr and EN 15302 Annex B: tan γe inside ±min(0.05, 0.5 tan γe) at every amplitude
+    1.0–7.5 mm of the benchmark, E1–E9 (unequal radii E5–E8: the motion centres on the
+    shifted rolling line); E3 everywhere but at E3_MISSES."""
     _, tg = _en_reference()
-    y = np.round(np.arange(-10.0, 10.0001, 0.05), 6) * 1e-3
+    y = np.round(np.arange(-12.0, 12.0001, 0.05), 6) * 1e-3
     g = _en_geometry(case, y)
-    table = tg[case][tg[case][:, 0] <= 4.0]
+    table = tg[case]
     ours = contact.equivalent_conicity(y, g["delta_r"], table[:, 0] * 1e-3)
-    inside = (ours <= table[:, 2] + 1e-9) & (ours >= table[:, 3] - 1e-9)
-    assert inside.mean() >= (1.0 if case in ("E1", "E2") else 0.75), (
-        case,
-        table[~inside, 0],
-        ours[~inside],
-    )
+    missed = table[~_inside(ours, table), 0]
+    np.testing.assert_allclose(missed, E3_MISSES if case == "E3" else [], atol=1e-9)
+
+
+def test_en15302_e3_misses_come_from_the_jump_positions_not_the_method():
+    """Why E3 cannot be matched everywhere. Our H/A tread-to-flange-root jump of Δr is at
+    2.47–2.48 mm, the reference's between 2.5 and 2.6 mm, so at ŷ = 2.5–2.6 mm our motion
+    reaches the jump and the reference's does not; our flange jump is at 6.68–6.69 mm, the
+    reference's between 6.7 and 6.8. The same setting puts B/A's jump (E2) at 2.98–2.99 mm,
+    inside the reference's 2.9–3.0: our B-to-H spacing is 0.505–0.52 mm, the reference's under
+    0.5 mm, and the gauge moves both jumps alike (by half its change), so no gauge matches E2
+    and E3 together. The method itself reproduces E3 from the reference Δr (test above)."""
+    y = np.round(np.arange(1.5, 7.0, 0.01), 6)
+
+    def jumps(case):
+        d = np.diff(_en_geometry(case, y * 1e-3)["delta_r"] * 1e3)
+        return y[np.flatnonzero(d > 0.3)]
+
+    h, b = jumps("E3"), jumps("E2")
+    np.testing.assert_allclose(h[[0, -1]], [2.47, 6.68], atol=5e-3)
+    np.testing.assert_allclose(b[0], 2.98, atol=5e-3)
+    dr, _ = _en_reference()
+    y_mm, ref = np.array(dr["E3"]).T
+    ref_jumps = y_mm[np.flatnonzero(np.diff(ref) > 0.3)]
+    # The reference jumps right after these samples.
+    np.testing.assert_allclose(ref_jumps[ref_jumps > 0], [2.5, 6.7], atol=1e-9)
+
+
+def test_harmonic_linearisation_misses_the_unequal_radius_benchmark():
+    """Why Annex B: harmonic linearisation about the rolling line on the same Δr leaves the
+    E6 band at ŷ = 1 mm (0.73 against 0.61–0.71) and E5 at 5 mm (0.67 against 0.26–0.36)."""
+    _, tg = _en_reference()
+    y = np.round(np.arange(-12.0, 12.0001, 0.05), 6) * 1e-3
+    for case, amplitude, value in (("E6", 1.0, 0.73), ("E5", 5.0, 0.67)):
+        g = _en_geometry(case, y)
+        row = tg[case][np.argmin(np.abs(tg[case][:, 0] - amplitude))]
+        a = [amplitude * 1e-3]
+        harmonic = contact.equivalent_conicity(y, g["delta_r"], a, method="harmonic")
+        standard = contact.equivalent_conicity(y, g["delta_r"], a)
+        assert harmonic[0] == pytest.approx(value, abs=0.01) and harmonic[0] > row[2]
+        assert row[3] <= standard[0] <= row[2]
+
+
+def test_en15302_method_is_exact_for_a_cone_with_unequal_radii():
+    """Δr = Δr0 + 2·0.15·y (cones, radius offset 1 mm): tan γe = 0.15 at every amplitude."""
+    y = np.linspace(-0.02, 0.02, 801)
+    tg = contact.equivalent_conicity(y, 1e-3 + 0.3 * y, [1e-3, 3e-3, 8e-3])
+    np.testing.assert_allclose(tg, 0.15, rtol=1e-6)
+
+
+def test_en15302_method_matches_the_integrated_kinematic_oscillation():
+    """Lopsided nonlinear Δr(y) = 5e-4 + 0.2 y + 2000 y³: integrate y'' = −Δr(y)/(2 e r0)
+    (RK4, e r0 = 0.5 m²) from rest, measure amplitude (y_max − y_min)/2 and wavelength λ
+    between turning points; Klingel: tan γe = 4π² e r0 / λ². Ours within 1e-3 relative."""
+
+    def dr(y):
+        return 5e-4 + 0.2 * y + 2000.0 * y**3
+
+    y, v, dx, x = 0.004, 0.0, 1e-3, 0.0
+    turns, ys = [], [y]
+    while len(turns) < 3:
+        k1 = (v, -dr(y))
+        k2 = (v + 0.5 * dx * k1[1], -dr(y + 0.5 * dx * k1[0]))
+        k3 = (v + 0.5 * dx * k2[1], -dr(y + 0.5 * dx * k2[0]))
+        k4 = (v + dx * k3[1], -dr(y + dx * k3[0]))
+        y_new = y + dx / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        v_new = v + dx / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        if v != 0.0 and np.sign(v_new) != np.sign(v):
+            turns.append(x + dx * v / (v - v_new))  # linear in the step: where v = 0
+        y, v, x = y_new, v_new, x + dx
+        ys.append(y)
+    wavelength = turns[2] - turns[0]
+    amplitude = 0.5 * (max(ys) - min(ys))
+    grid = np.linspace(-0.01, 0.01, 4001)
+    tg = contact.equivalent_conicity(grid, dr(grid), [amplitude])
+    assert tg[0] == pytest.approx(4 * np.pi**2 * 0.5 / wavelength**2, rel=1e-3)
 
 
 def test_s1002_on_uic60_rolled_wheelset_matches_the_independent_rigid_calculation():

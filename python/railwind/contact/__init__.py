@@ -14,8 +14,9 @@ True
 Units: SI throughout (m, N, rad, Pa); profile files are read in millimetres by default.
 """
 
+from railwind.contact.conicity import equivalent_conicity
 from railwind.contact.creep import creep_forces, hertz, kalker_coefficients
-from railwind.contact.geometry import equivalent_conicity, geometry
+from railwind.contact.geometry import geometry
 from railwind.contact.profiles import Profile
 
 __all__ = [

@@ -1,6 +1,6 @@
 """Rigid contact geometry of a wheelset on two rails against its lateral shift: contact
-positions on wheel and rail, contact angle, rolling radius, rolling-radius difference Δr,
-and the equivalent conicity by the harmonic linearisation of Δr (EN 15302 / UIC 519 style).
+positions on wheel and rail, contact angle, rolling radius and rolling-radius difference Δr
+(the equivalent conicity made of it: :mod:`railwind.contact.conicity`).
 
 Track axes: y to the left (a shift y > 0 moves the wheelset towards the left rail), so
 ``delta_r = r_left − r_right`` grows with y. Defaults: gauge 1.435 m measured 14 mm below the
@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
 from railwind._checks import finite_array, native, positive
+from railwind.contact.conicity import equivalent_conicity
 from railwind.contact.profiles import Profile
 from railwind.errors import ConfigError
 
@@ -24,6 +25,8 @@ INCLINATION = 1.0 / 40.0
 FLANGE_BACK_DISTANCE = 1.360
 FLANGE_BACK_POSITION = -0.070
 R0 = 0.46
+
+__all__ = ["equivalent_conicity", "geometry"]
 
 
 def _profile(name: str, value: object, kind: str) -> Profile:
@@ -90,42 +93,3 @@ def geometry(
     for side in ("left", "right"):
         result[f"{side}_gap"] = height - out[f"{side}_z"]
     return {k: v.reshape(ys.shape) for k, v in result.items()}
-
-
-def equivalent_conicity(
-    y: ArrayLike, delta_r: ArrayLike, amplitudes: ArrayLike, *, points: int = 2000
-) -> NDArray[np.float64]:
-    """Equivalent conicity tan γe at each amplitude (m) from a tabulated Δr(y) (m, m).
-
-    Harmonic linearisation of Δr over one cycle of ``y = y0 + A sin φ``:
-    ``tan γe(A) = Σ Δr(y0 + A sin φ) A sin φ / (2 Σ (A sin φ)²)`` (the linear regression of
-    Δr on y weighted as a sinusoid samples it; ../shared/data/lma_60n/README.md), about the
-    rolling centre ``y0`` where Δr = 0 (nearest to y = 0; it is 0 for a symmetric wheelset and
-    moves for unequal wheel radii). Δr is interpolated linearly; amplitudes that leave the
-    tabulated range are rejected.
-    """
-    ys, dr = finite_array("y", y), finite_array("delta_r", delta_r)
-    if ys.shape != dr.shape or ys.ndim != 1 or ys.size < 3 or np.any(np.diff(ys) <= 0):
-        raise ConfigError("y and delta_r must be 1-D of equal length, y strictly increasing")
-    amps = np.atleast_1d(finite_array("amplitudes", amplitudes))
-    y0 = _rolling_centre(ys, dr)
-    bad = (amps <= 0) | (amps > min(y0 - ys[0], ys[-1] - y0))
-    if bad.any():
-        raise ConfigError(
-            f"amplitudes must be > 0 and within the tabulated y; amplitudes = {amps[bad][0]!r}"
-        )
-    phase = 2.0 * np.pi * (np.arange(points) + 0.5) / points
-    s = amps[:, None] * np.sin(phase)[None, :]
-    d = np.interp(y0 + s, ys, dr)
-    return (d * s).sum(axis=1) / (2.0 * (s * s).sum(axis=1))
-
-
-def _rolling_centre(ys: NDArray[np.float64], dr: NDArray[np.float64]) -> float:
-    """The shift where Δr changes sign (linear interpolation), nearest to y = 0."""
-    crossings = np.flatnonzero(np.sign(dr[:-1]) * np.sign(dr[1:]) <= 0)
-    if crossings.size == 0:
-        raise ConfigError("delta_r never changes sign: no rolling centre in the tabulated y")
-    i = crossings[np.argmin(np.abs(ys[crossings]))]
-    if dr[i] == dr[i + 1]:
-        return float(ys[i])
-    return float(ys[i] - dr[i] * (ys[i + 1] - ys[i]) / (dr[i + 1] - dr[i]))

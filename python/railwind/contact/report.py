@@ -9,7 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from railwind.contact.geometry import equivalent_conicity, geometry
+from railwind.contact.conicity import equivalent_conicity
+from railwind.contact.geometry import geometry
 from railwind.contact.profiles import Profile
 from railwind.errors import ConfigError
 
