@@ -25,3 +25,33 @@ def fails_at_70(case):
     if case.values.get("run.speed") == 70.0:
         raise RuntimeError("solver diverged at t = 1.25 s")
     return car_load_stats(case)
+
+
+INDICES = (
+    "vehicle.carbody_lateral_acc_rms",
+    "vehicle.carbody_vertical_acc_rms",
+    "vehicle.derailment_coefficient_rms",
+    "vehicle.wheel_load_reduction_rms",
+    "vehicle.sperling_lateral",
+    "vehicle.sperling_vertical",
+    "vehicle.wheel_rail_vertical_force_rms",
+    "vehicle.wheel_rail_lateral_force_rms",
+    "bridge.midspan_vertical_acc_rms",
+    "bridge.midspan_lateral_acc_rms",
+)
+
+
+def synthetic_summary(case):
+    """A flattened run summary made up from the case (no simulation): every index is
+    ``(1 + k) · f(U, V, Δt_w) · (1.2 without SCF) · (1 + 0.05·seed)``, with f falling with
+    Δs = V·Δt_w, so that tables and figures have known values."""
+    v = case.values
+    U, V, dt_w = v.get("wind.U", 25.0), v.get("run.speed", 60.0), v.get("wind.dt_w", 0.05)
+    level = (U / 25.0) ** 2 * (V / 60.0) / (1.0 + 0.1 * V * dt_w)
+    factor = (1.0 if case.scf else 1.2) * (1.0 + 0.05 * case.seed)
+    return {name: (1 + k) * level * factor for k, name in enumerate(INDICES)}
+
+
+def synthetic_case(base, case):
+    """Stands in for :func:`railwind.study.simulate_case` in CLI tests."""
+    return synthetic_summary(case)

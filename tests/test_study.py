@@ -1,13 +1,26 @@
 """Study runner: case matrices, results independent of the workers, atomic per-case files,
-resume after an interruption, a failing case recorded, and a Dask cluster as the executor."""
+resume after an interruption, a failing case recorded, and a Dask cluster as the executor;
+the tables (intervals over seeds, deviations) and figures from synthetic results."""
 
 import json
 
+import matplotlib.pyplot as plt
+import numpy as np
 import pytest
 import study_cases
+from scipy import stats
 
-from railwind import ConfigError
-from railwind.study import STUDIES, Case, case_matrix, run_cases
+from railwind import ConfigError, plotting
+from railwind.plotting import study_figures
+from railwind.study import (
+    STUDIES,
+    Case,
+    CaseResult,
+    aggregate,
+    case_matrix,
+    deviations,
+    run_cases,
+)
 
 
 def _summaries(results):
@@ -78,3 +91,120 @@ def test_dask_cluster_gives_the_same_results(tmp_path):
             scheduler=cluster.scheduler_address,
         )
     assert _summaries(on_dask) == _summaries(serial)
+
+
+# -- tables: confidence intervals, deviations; figures (synthetic results, no simulation) -----
+
+
+def _results(cases):
+    return [CaseResult(c, "ok", summary=study_cases.synthetic_summary(c)) for c in cases]
+
+
+def test_confidence_intervals_over_seeds_are_student_t():
+    rows = aggregate(_results(case_matrix("vehicle-speed", seeds=3)))
+    row = next(r for r in rows if r["run.speed"] == 40.0 and r["scf"])
+    name = "vehicle.carbody_lateral_acc"
+    xs = [
+        study_cases.synthetic_summary(Case("x", {"run.speed": 40.0}, True, s))[f"{name}_rms"]
+        for s in range(3)
+    ]
+    low, high = stats.t.interval(0.95, 2, loc=np.mean(xs), scale=stats.sem(xs))
+    assert row["seeds"] == 3
+    assert row[f"{name}_rms.mean"] == pytest.approx(np.mean(xs), rel=1e-12)
+    assert row[f"{name}_rms.ci95"] == pytest.approx((high - low) / 2, rel=1e-12)
+    # t(0.975, 2) = 4.302653: the interval is 4.30 standard errors wide on each side
+    assert row[f"{name}_rms.ci95"] == pytest.approx(4.302653 * stats.sem(xs), rel=1e-6)
+    # the error of the run without SCF: 20 % at every seed, so its paired interval is empty
+    noscf = next(r for r in rows if r["run.speed"] == 40.0 and not r["scf"])
+    assert noscf[f"{name}_rms.error_pct"] == pytest.approx(20.0, rel=1e-9)
+    assert noscf[f"{name}_rms.error_pct.ci95"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_paired_error_interval_follows_the_per_seed_errors():
+    cases = case_matrix("wind-speed", seeds=4)[:8]  # U = 20: 4 seeds, with and without SCF
+    results = []
+    for c in cases:
+        summary = {"index": 1.0 + 0.1 * c.seed}
+        if not c.scf:
+            summary["index"] *= 1.1 + 0.02 * c.seed  # errors 10, 12, 14, 16 %
+        results.append(CaseResult(c, "ok", summary=summary))
+    noscf = next(r for r in aggregate(results) if not r["scf"])
+    errors = [10.0, 12.0, 14.0, 16.0]
+    half = stats.t.ppf(0.975, 3) * stats.sem(errors)
+    assert noscf["index.error_pct.ci95"] == pytest.approx(half, rel=1e-9)
+    assert noscf["index.ci95"] == pytest.approx(
+        stats.t.ppf(0.975, 3) * stats.sem([1.1 * 1.0, 1.12 * 1.1, 1.14 * 1.2, 1.16 * 1.3]),
+        rel=1e-9,
+    )
+
+
+def test_one_seed_has_no_interval():
+    rows = aggregate(_results(case_matrix("wind-speed")))
+    assert all(r["vehicle.carbody_lateral_acc_rms.ci95"] is None for r in rows)
+    assert all(r["vehicle.carbody_lateral_acc_rms.std"] == 0.0 for r in rows)
+
+
+def test_discretization_deviations_are_taken_from_the_finest_interval():
+    rows = aggregate(_results(case_matrix("discretization")))
+    table = deviations(rows)
+    assert len(table) == len(rows) == 2 * len(STUDIES["discretization"])
+    name = "vehicle.carbody_vertical_acc_rms.deviation_pct"
+    for row in table:
+        ds, finest = row["ds"], row["reference_dt_w"] * row["run.speed"]
+        expected = ((1 + 0.1 * finest) / (1 + 0.1 * ds) - 1) * 100.0
+        assert row[name] == pytest.approx(expected, rel=1e-9, abs=1e-9)
+        assert row["reference_dt_w"] == 0.01
+    at_80 = next(
+        r for r in table if r["run.speed"] == 80.0 and r["wind.dt_w"] == 0.05 and not r["scf"]
+    )
+    assert at_80["ds"] == pytest.approx(4.0)
+    assert at_80[name] == pytest.approx((1.08 / 1.4 - 1) * 100.0)  # -22.9 %
+    with pytest.raises(ConfigError, match=r"wind\.dt_w"):
+        deviations(aggregate(_results(case_matrix("vehicle-speed"))))
+
+
+@pytest.mark.parametrize(
+    ("study", "names"),
+    [
+        ("vehicle-speed", ["fig10_vehicle.png", "fig11_bridge.png", "relative_error.png"]),
+        ("wind-speed", ["fig12_vehicle.png", "fig13_bridge.png", "relative_error.png"]),
+        (
+            "discretization",
+            [
+                "fig07_carbody_vertical_acc.png",
+                "fig08_bridge_vertical_acc.png",
+                "deviation_carbody_vertical_acc.png",
+                "deviation_bridge_vertical_acc.png",
+            ],
+        ),
+    ],
+)
+def test_study_figures_are_written(tmp_path, study, names):
+    rows = aggregate(_results(case_matrix(study, seeds=2)))
+    table = deviations(rows) if study == "discretization" else None
+    paths = study_figures(study, rows, tmp_path, table)
+    assert [p.name for p in paths] == names
+    widths = {"fig10_vehicle.png": 1300, "fig11_bridge.png": 1300}
+    widths |= {"fig12_vehicle.png": 1300, "fig13_bridge.png": 1300}
+    for path in paths:
+        image = plt.imread(path)
+        assert image.shape[1] == widths.get(path.name, 1430)  # figure width × 130 dpi
+        assert image.std() > 0.05  # lines, not a blank canvas
+
+
+def test_error_bars_are_the_confidence_intervals():
+    rows = aggregate(_results(case_matrix("vehicle-speed", seeds=3)))
+    column = "vehicle.carbody_vertical_acc_rms"
+    x, y, err = plotting._series(rows, "run.speed", f"{column}.mean", scf=False)
+    np.testing.assert_allclose(x, [40.0, 50.0, 60.0, 70.0, 80.0])
+    # 2 · (40/60)/(1 + 0.1·40·0.05) · 1.2 (no SCF) · mean(1, 1.05, 1.1) = 1.4 m/s²
+    assert y[0] == pytest.approx(1.4, rel=1e-12)
+    expected = [
+        r[f"{column}.ci95"] for r in sorted(rows, key=lambda r: r["run.speed"]) if not r["scf"]
+    ]
+    np.testing.assert_allclose(err, expected, rtol=1e-12)
+    assert err.min() > 0.0
+    _, _, none = plotting._series(
+        aggregate(_results(case_matrix("vehicle-speed"))), "run.speed", f"{column}.mean", scf=True
+    )
+    assert none is None  # one seed: no error bars

@@ -180,14 +180,24 @@ def study(
     """The paper's case matrices (physics §16), each case with and without SCFs.
 
     Writes cases/<case>.json as each case finishes (a rerun resumes), cases.csv (one row per
-    run) and summary.csv (mean and spread over seeds, relative errors without vs with SCF).
+    run), summary.csv (mean, spread and 95 % Student-t interval over seeds, relative errors
+    without vs with SCF), for the discretization study deviations.csv (each Δt_w against the
+    finest), and the figures like the paper's Figs 7-8 or 10-13 as PNG.
     """
     from functools import partial
 
     from rich.progress import Progress
 
+    from railwind.plotting import study_figures
     from railwind.scenario import Scenario, parse_assignment
-    from railwind.study import aggregate, case_matrix, run_cases, simulate_case, write_table
+    from railwind.study import (
+        aggregate,
+        case_matrix,
+        deviations,
+        run_cases,
+        simulate_case,
+        write_table,
+    )
 
     out = _writable(out or Path("railwind-out") / name)
     try:
@@ -213,11 +223,17 @@ def study(
         {"case": r.case.name, "status": r.status, "error": r.error, **r.summary} for r in results
     ]
     write_table(rows, out / "cases.csv")
-    write_table(aggregate(results), out / "summary.csv")
+    summary = aggregate(results)
+    write_table(summary, out / "summary.csv")
+    table_deviations = deviations(summary) if name == "discretization" else None
+    if table_deviations is not None:
+        write_table(table_deviations, out / "deviations.csv")
+    figures = study_figures(name, summary, out, table_deviations) if summary else []
     failed = [r for r in results if r.status != "ok"]
     for r in failed:
         console.print(f"[yellow]{r.case.name}[/yellow] failed: {r.error}")
     console.print(f"{len(results) - len(failed)} of {len(results)} runs ok; tables in {out}")
+    console.print(f"figures: {', '.join(p.name for p in figures) or 'none'}")
 
 
 @app.command()

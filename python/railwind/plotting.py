@@ -102,3 +102,259 @@ def run_figures(result, out: Path) -> list[Path]:
     axes[-1].set_xlabel("time, s")
     axes[0].set_title(f"status: {result.status}; shaded: car on the bridge")
     return [_save(fig, Path(out) / "timeseries.png")]
+
+
+# -- studies: the paper's Figs 7, 8, 10-13 -------------------------------------------------------
+
+#: Figure panels of the vehicle (Figs 10/12) and bridge (Figs 11/13) responses: (title, indices
+#: with their legend labels, y label, scale to the plotted unit).
+VEHICLE_PANELS = [
+    (
+        "(a) car-body acceleration",
+        [
+            ("vehicle.carbody_lateral_acc_rms", "lateral"),
+            ("vehicle.carbody_vertical_acc_rms", "vertical"),
+        ],
+        "RMS, m/s²",
+        1.0,
+    ),
+    (
+        "(b) derailment coefficient, wheel-load reduction",
+        [
+            ("vehicle.derailment_coefficient_rms", "Q/P"),
+            ("vehicle.wheel_load_reduction_rms", "ΔP/P"),
+        ],
+        "RMS",
+        1.0,
+    ),
+    (
+        "(c) Sperling index",
+        [("vehicle.sperling_lateral", "lateral"), ("vehicle.sperling_vertical", "vertical")],
+        "W",
+        1.0,
+    ),
+    (
+        "(d) wheel–rail force",
+        [
+            ("vehicle.wheel_rail_vertical_force_rms", "vertical P"),
+            ("vehicle.wheel_rail_lateral_force_rms", "lateral Q"),
+        ],
+        "RMS, kN",
+        1e-3,
+    ),
+]
+BRIDGE_PANELS = [
+    (
+        "(a) mid-span vertical acceleration",
+        [("bridge.midspan_vertical_acc_rms", "")],
+        "RMS, m/s²",
+        1.0,
+    ),
+    (
+        "(b) mid-span lateral acceleration",
+        [("bridge.midspan_lateral_acc_rms", "")],
+        "RMS, m/s²",
+        1.0,
+    ),
+]
+PARAMETER_LABELS = {
+    "run.speed": "vehicle speed V, m/s",
+    "wind.U": "wind speed U, m/s",
+    "ds": "discrete length interval Δs = V·Δt_w, m",
+}
+
+
+def _series(rows, x_key, column, **where):
+    """``x``, ``y`` and error bars (the 95 % interval, if any) of ``column`` over the rows
+    matching ``where``, sorted by ``x``; rows without the column are left out."""
+    picked = [
+        r
+        for r in rows
+        if all(r.get(k) == v for k, v in where.items()) and r.get(column) is not None
+    ]
+    picked.sort(key=lambda r: r[x_key])
+    x = np.array([r[x_key] for r in picked], dtype=float)
+    y = np.array([r[column] for r in picked], dtype=float)
+    ci = [
+        r.get(f"{column.removesuffix('.mean')}.ci95")
+        if column.endswith(".mean")
+        else r.get(f"{column}.ci95")
+        for r in picked
+    ]
+    err = np.array(ci, dtype=float) if ci and all(c is not None for c in ci) else None
+    return x, y, err
+
+
+def _with_and_without(ax, rows, x_key, index, label, colour, scale=1.0, **where):
+    """One index against ``x_key``, solid with SCFs, dashed without; error bars = 95 % CI."""
+    drawn = False
+    for scf, style, tag in ((True, "-o", "+ SCFs"), (False, "--s", "no SCFs")):
+        x, y, err = _series(rows, x_key, f"{index}.mean", scf=scf, **where)
+        if x.size == 0:
+            continue
+        text = f"{label} {tag}".strip()
+        ax.errorbar(
+            x,
+            y * scale,
+            None if err is None else err * scale,
+            fmt=style,
+            color=colour,
+            ms=4,
+            capsize=3,
+            label=text,
+        )
+        drawn = True
+    return drawn
+
+
+def _panels(rows, x_key, panels, title, path):
+    fig, axes = plt.subplots(
+        1 if len(panels) <= 2 else 2, 2, figsize=(10, 4.2 if len(panels) <= 2 else 8)
+    )
+    for ax, (name, indices, ylabel, scale) in zip(np.ravel(axes), panels, strict=True):
+        drawn = [
+            _with_and_without(ax, rows, x_key, index, label, f"C{i}", scale)
+            for i, (index, label) in enumerate(indices)
+        ]
+        if not any(drawn):
+            ax.text(
+                0.5,
+                0.5,
+                "not computed\n(record too short)",
+                ha="center",
+                va="center",
+                transform=ax.transAxes,
+                color="0.4",
+            )
+        ax.set(title=name, xlabel=PARAMETER_LABELS[x_key], ylabel=ylabel)
+        ax.grid(True, alpha=0.3)
+        if any(drawn):
+            ax.legend(fontsize=7)
+    fig.suptitle(title)
+    return _save(fig, path)
+
+
+def relative_error_figure(rows, x_key, path):
+    """Relative error ``(R_noSCF − R_SCF)/R_SCF`` (%) of every index against the swept
+    parameter, like the paper's Tables 6-9; error bars: the 95 % interval of the paired
+    per-seed errors."""
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.4))
+    groups = (
+        (ax1, [pair for _, pairs, _, _ in VEHICLE_PANELS for pair in pairs], "vehicle"),
+        (ax2, [pair for _, pairs, _, _ in BRIDGE_PANELS for pair in pairs], "bridge"),
+    )
+    for ax, pairs, what in groups:
+        for i, (index, _) in enumerate(pairs):
+            x, y, err = _series(rows, x_key, f"{index}.error_pct", scf=False)
+            if x.size:
+                name = index.split(".", 1)[1].removesuffix("_rms").replace("_", " ")
+                ax.errorbar(x, y, err, fmt="-o", color=f"C{i}", ms=4, capsize=3, label=name)
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.set(
+            title=f"{what}: relative error without vs with SCFs",
+            xlabel=PARAMETER_LABELS[x_key],
+            ylabel="(R_noSCF − R_SCF)/R_SCF, %",
+        )
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    return _save(fig, path)
+
+
+#: Panels of the discretization figures (the paper's Figs 7-8): (a) U = 25 m/s at each V,
+#: (b) V = 60 m/s at each U; (title, key of the lines, its symbol, the fixed value).
+FLOW_PANELS = (
+    ("(a) U = 25 m/s", "run.speed", "V", {"wind.U": 25.0}),
+    ("(b) V = 60 m/s", "wind.U", "U", {"run.speed": 60.0}),
+)
+
+
+def discretization_figure(rows, index, ylabel, title, path):
+    """RMS of ``index`` against Δs with and without SCFs, one line per flow, like the paper's
+    Fig. 7 (car-body vertical acceleration) and Fig. 8 (bridge vertical acceleration)."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    for ax, (name, key, symbol, fixed) in zip(axes, FLOW_PANELS, strict=True):
+        values = sorted({r[key] for r in rows if all(r.get(k) == v for k, v in fixed.items())})
+        for i, value in enumerate(values):
+            _with_and_without(
+                ax, rows, "ds", index, f"{symbol} = {value:g}", f"C{i}", **fixed, **{key: value}
+            )
+        ax.set(title=name, xlabel=PARAMETER_LABELS["ds"], ylabel=ylabel)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(title)
+    return _save(fig, path)
+
+
+def deviation_figure(deviations, index, path, limit=5.0):
+    """Relative deviation (%) of ``index`` at each Δs from the finest Δt_w, like the paper's
+    Table 5, with the ±``limit`` % band of its conclusion."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    column = f"{index}.deviation_pct"
+    for ax, (name, key, symbol, fixed) in zip(axes, FLOW_PANELS, strict=True):
+        values = sorted(
+            {r[key] for r in deviations if all(r.get(k) == v for k, v in fixed.items())}
+        )
+        for i, value in enumerate(values):
+            for scf, style, tag in ((True, "-o", "+ SCFs"), (False, "--s", "no SCFs")):
+                x, y, _ = _series(deviations, "ds", column, scf=scf, **fixed, **{key: value})
+                if x.size:
+                    ax.plot(x, y, style, color=f"C{i}", ms=4, label=f"{symbol} = {value:g} {tag}")
+        ax.axhspan(-limit, limit, color="0.92", zorder=0)
+        ax.set(
+            title=name, xlabel=PARAMETER_LABELS["ds"], ylabel="deviation from the finest Δt_w, %"
+        )
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(index.split(".", 1)[1].replace("_", " "))
+    return _save(fig, path)
+
+
+def study_figures(study: str, rows, out: Path, deviations=None) -> list[Path]:
+    """The figures of one study as PNG in ``out``: ``rows`` from
+    :func:`railwind.study.aggregate`, ``deviations`` from :func:`railwind.study.deviations`
+    (discretization only). Vehicle/wind speed: the paper's Figs 10-11 or 12-13 and the
+    relative errors; discretization: Figs 7-8 and the relative deviations."""
+    out = Path(out)
+    if study == "discretization":
+        paths = [
+            discretization_figure(
+                rows,
+                "vehicle.carbody_vertical_acc_rms",
+                "car-body vertical acc. RMS, m/s²",
+                "car-body vertical acceleration vs Δs (paper Fig. 7)",
+                out / "fig07_carbody_vertical_acc.png",
+            ),
+            discretization_figure(
+                rows,
+                "bridge.midspan_vertical_acc_rms",
+                "mid-span vertical acc. RMS, m/s²",
+                "bridge vertical acceleration vs Δs (paper Fig. 8)",
+                out / "fig08_bridge_vertical_acc.png",
+            ),
+        ]
+        for index, name in (
+            ("vehicle.carbody_vertical_acc_rms", "deviation_carbody_vertical_acc.png"),
+            ("bridge.midspan_vertical_acc_rms", "deviation_bridge_vertical_acc.png"),
+        ):
+            paths.append(deviation_figure(deviations or [], index, out / name))
+        return paths
+    x_key = {"vehicle-speed": "run.speed", "wind-speed": "wind.U"}[study]
+    numbers = {"vehicle-speed": (10, 11), "wind-speed": (12, 13)}[study]
+    what = PARAMETER_LABELS[x_key].split(",")[0]
+    return [
+        _panels(
+            rows,
+            x_key,
+            VEHICLE_PANELS,
+            f"vehicle responses vs {what} (paper Fig. {numbers[0]})",
+            out / f"fig{numbers[0]}_vehicle.png",
+        ),
+        _panels(
+            rows,
+            x_key,
+            BRIDGE_PANELS,
+            f"bridge responses vs {what} (paper Fig. {numbers[1]})",
+            out / f"fig{numbers[1]}_bridge.png",
+        ),
+        relative_error_figure(rows, x_key, out / "relative_error.png"),
+    ]

@@ -229,38 +229,116 @@ def flatten(summary: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
+#: Confidence level of the intervals over seeds.
+CONFIDENCE = 0.95
+
+#: The swept parameter of each study, as the tables and figures show it.
+SWEPT = {"vehicle-speed": "run.speed", "wind-speed": "wind.U", "discretization": "ds"}
+
+
+def confidence_halfwidth(xs: Sequence[float], level: float = CONFIDENCE) -> float | None:
+    """Half-width of the Student-t confidence interval of the mean of ``xs`` (independent
+    samples, one per seed): ``t_{(1+level)/2, n−1} · s/√n`` with the sample std ``s``; ``None``
+    for fewer than two samples."""
+    import numpy as np
+    from scipy.stats import t
+
+    if len(xs) < 2:
+        return None
+    sem = float(np.std(xs, ddof=1)) / len(xs) ** 0.5
+    return float(t.ppf(0.5 + level / 2, len(xs) - 1)) * sem
+
+
 def aggregate(results: Sequence[CaseResult]) -> list[dict[str, Any]]:
-    """One row per swept value and SCF switch: mean and spread (sample std) over the seeds of
-    every numeric index, and the relative error of the run without SCF against the one with,
-    ``(R_noSCF − R_SCF)/R_SCF × 100`` (physics §15; also against R_noSCF)."""
+    """One row per swept value and SCF switch: mean, spread (sample std) and 95 % confidence
+    half-width (Student t) over the seeds of every numeric index, and the relative error of
+    the run without SCF against the one with, ``(R_noSCF − R_SCF)/R_SCF × 100`` (physics §15;
+    also against R_noSCF). The error's interval comes from the per-seed errors: runs with and
+    without SCF of one seed share their turbulence, so the pairs are compared seed by seed."""
     import numpy as np
 
-    groups: dict[tuple, list[dict[str, Any]]] = {}
+    groups: dict[tuple, dict[int, dict[str, Any]]] = {}
     for r in results:
         if r.status == "ok":
             key = (tuple(sorted(r.case.values.items())), r.case.scf)
-            groups.setdefault(key, []).append(r.summary)
-    rows = []
-    for (values, scf), summaries in groups.items():
+            groups.setdefault(key, {})[r.case.seed] = r.summary
+    rows = {}
+    for (values, scf), by_seed in groups.items():
+        summaries = list(by_seed.values())
         row: dict[str, Any] = {**dict(values), "scf": scf, "seeds": len(summaries)}
+        if "wind.dt_w" in row and "run.speed" in row:
+            row["ds"] = row["wind.dt_w"] * row["run.speed"]  # discrete length interval, m
         for name in summaries[0]:
             xs = [s.get(name) for s in summaries]
-            if all(isinstance(x, int | float) and not isinstance(x, bool) for x in xs):
+            if all(_number(x) for x in xs):
                 row[f"{name}.mean"] = float(np.mean(xs))
                 row[f"{name}.std"] = float(np.std(xs, ddof=1)) if len(xs) > 1 else 0.0
-        rows.append(row)
-    by_key = {key: row for row, key in zip(rows, groups, strict=True)}
-    for (values, scf), row in by_key.items():
-        other = by_key.get((values, True))
+                row[f"{name}.ci95"] = confidence_halfwidth(xs)
+        rows[(values, scf)] = row
+    for (values, scf), row in rows.items():
+        other = rows.get((values, True))
         if scf or other is None:
             continue
-        for name, value in list(row.items()):
-            if name.endswith(".mean") and name in other and other[name]:
-                base = name.removesuffix(".mean")
-                row[f"{base}.error_pct"] = (value - other[name]) / other[name] * 100.0
-                if value:
-                    row[f"{base}.error_pct_noscf_ref"] = (value - other[name]) / value * 100.0
-    return rows
+        for name in [k.removesuffix(".mean") for k in row if k.endswith(".mean")]:
+            ref = other.get(f"{name}.mean")
+            if not ref:
+                continue
+            value = row[f"{name}.mean"]
+            row[f"{name}.error_pct"] = (value - ref) / ref * 100.0
+            if value:
+                row[f"{name}.error_pct_noscf_ref"] = (value - ref) / value * 100.0
+            paired = _paired_errors(groups[(values, False)], groups[(values, True)], name)
+            row[f"{name}.error_pct.ci95"] = confidence_halfwidth(paired)
+    return list(rows.values())
+
+
+def _number(x: Any) -> bool:
+    return isinstance(x, int | float) and not isinstance(x, bool)
+
+
+def _paired_errors(noscf: dict[int, dict], scf: dict[int, dict], name: str) -> list[float]:
+    """Per-seed relative errors (%) of index ``name`` over the seeds both runs finished."""
+    out = []
+    for seed in sorted(noscf.keys() & scf.keys()):
+        a, b = noscf[seed].get(name), scf[seed].get(name)
+        if _number(a) and _number(b) and b:
+            out.append((a - b) / b * 100.0)
+    return out
+
+
+def deviations(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The discretization study as the paper's Table 5: for each flow (``wind.U``,
+    ``run.speed``) and SCF switch, the relative deviation (%) of every index at each
+    ``wind.dt_w`` from its value at the finest ``wind.dt_w`` of that flow,
+    ``(R(Δt_w) − R(Δt_w,min)) / R(Δt_w,min) × 100``, with the discrete length interval
+    ``ds = V·Δt_w`` (m). ``rows``: the output of :func:`aggregate`. (The paper's reference is
+    Δs = 1 m; ours is the finest Δt_w of the matrix, Δs = 0.4–0.8 m.)"""
+    flows: dict[tuple, list[dict[str, Any]]] = {}
+    for row in rows:
+        if "wind.dt_w" not in row:
+            raise ConfigError("deviations need rows with wind.dt_w (the discretization study)")
+        flow = (row.get("wind.U"), row.get("run.speed"), row["scf"])
+        flows.setdefault(flow, []).append(row)
+    out = []
+    for (U, V, scf), group in flows.items():
+        group = sorted(group, key=lambda r: r["wind.dt_w"])
+        ref = group[0]
+        for row in group:
+            dev: dict[str, Any] = {
+                "wind.U": U,
+                "run.speed": V,
+                "scf": scf,
+                "wind.dt_w": row["wind.dt_w"],
+                "ds": row.get("ds"),
+                "reference_dt_w": ref["wind.dt_w"],
+            }
+            for key, value in row.items():
+                if key.endswith(".mean") and ref.get(key):
+                    dev[f"{key.removesuffix('.mean')}.deviation_pct"] = (
+                        (value - ref[key]) / ref[key] * 100.0
+                    )
+            out.append(dev)
+    return out
 
 
 def write_table(rows: Sequence[dict[str, Any]], path: str | Path) -> Path:
