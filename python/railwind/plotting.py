@@ -285,7 +285,7 @@ def discretization_figure(rows, index, ylabel, title, path):
     return _save(fig, path)
 
 
-def deviation_figure(deviations, index, path, limit=5.0):
+def deviation_figure(deviations, index, title, path, limit=5.0):
     """Relative deviation (%) of ``index`` at each Δs from the finest Δt_w, like the paper's
     Table 5, with the ±``limit`` % band of its conclusion."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
@@ -305,7 +305,7 @@ def deviation_figure(deviations, index, path, limit=5.0):
         )
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle(index.split(".", 1)[1].replace("_", " "))
+    fig.suptitle(title)
     return _save(fig, path)
 
 
@@ -332,11 +332,12 @@ def study_figures(study: str, rows, out: Path, deviations=None) -> list[Path]:
                 out / "fig08_bridge_vertical_acc.png",
             ),
         ]
-        for index, name in (
-            ("vehicle.carbody_vertical_acc_rms", "deviation_carbody_vertical_acc.png"),
-            ("bridge.midspan_vertical_acc_rms", "deviation_bridge_vertical_acc.png"),
+        for index, what, name in (
+            ("vehicle.carbody_vertical_acc_rms", "car-body", "deviation_carbody_vertical_acc.png"),
+            ("bridge.midspan_vertical_acc_rms", "bridge", "deviation_bridge_vertical_acc.png"),
         ):
-            paths.append(deviation_figure(deviations or [], index, out / name))
+            title = f"{what} vertical acceleration RMS: deviation from the finest Δt_w (Table 5)"
+            paths.append(deviation_figure(deviations or [], index, title, out / name))
         return paths
     x_key = {"vehicle-speed": "run.speed", "wind-speed": "wind.U"}[study]
     numbers = {"vehicle-speed": (10, 11), "wind-speed": (12, 13)}[study]
