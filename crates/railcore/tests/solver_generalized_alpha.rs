@@ -349,7 +349,12 @@ fn forced_damped_response_converges_at_second_order() {
 fn newton_with_the_tangent_converges_quadratically_on_a_cubic_spring() {
     let mut m = Oscillator::new(1.0, 0.0, 1.0);
     m.k3 = 50.0;
-    let opt = options(0.01, Params::chung_hulbert(1.0).unwrap());
+    // Full Newton: a fresh tangent at every iteration.
+    let opt = Options {
+        matrix_reuse_steps: 1,
+        slow_contraction: 0.0,
+        ..options(0.01, Params::chung_hulbert(1.0).unwrap())
+    };
     let mut energy = Vec::new();
     let s = integrate(&mut m, &[0.5], &[0.0], 0.0, 2000, &opt, |_, s| {
         let (q, v) = (s.q[0], s.v[0]);
@@ -365,6 +370,47 @@ fn newton_with_the_tangent_converges_quadratically_on_a_cubic_spring() {
         .map(|e| (e / energy[0] - 1.0).abs())
         .fold(0.0, f64::max);
     assert!(drift < 2e-3, "energy drift {drift}");
+}
+
+#[test]
+fn modified_newton_reaches_the_same_trajectory_with_few_factorizations() {
+    let full = Options {
+        matrix_reuse_steps: 1,
+        slow_contraction: 0.0,
+        ..options(0.01, Params::chung_hulbert(0.8).unwrap())
+    };
+    let reused = Options {
+        matrix_reuse_steps: 20,
+        slow_contraction: 0.25,
+        ..full
+    };
+    let mut trajectories = Vec::new();
+    let mut counts = Vec::new();
+    for opt in [full, reused] {
+        let mut m = Oscillator::new(1.0, 0.0, 1.0);
+        m.k3 = 2.0;
+        let mut q = Vec::new();
+        let s = integrate(&mut m, &[0.5], &[0.0], 0.0, 2000, &opt, |_, s| {
+            q.push(s.q[0]);
+            ControlFlow::Continue(())
+        })
+        .unwrap();
+        trajectories.push(q);
+        counts.push((s.factorizations, s.total_iterations));
+    }
+    let worst = trajectories[0]
+        .iter()
+        .zip(&trajectories[1])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    // Both converge each step to the 1e-13 tolerance: the same states to round-off.
+    assert!(worst < 1e-10, "max |Δq| = {worst}");
+    // Full Newton factors at every correction; the reused matrix far less often (fresh
+    // tangents every 20 steps, or where the stiffening spring slows the contraction).
+    let (full_factors, full_iterations) = counts[0];
+    let (reused_factors, _) = counts[1];
+    assert_eq!(full_factors, full_iterations, "{counts:?}");
+    assert!(reused_factors * 3 < full_factors, "{counts:?}");
 }
 
 /// Two DOFs: a diagonal block and a dense block coupled by a nonlinear spring between
@@ -562,6 +608,20 @@ fn bad_options_are_rejected_by_name() {
                 ..Options::new(0.1)
             },
             "max_iterations",
+        ),
+        (
+            Options {
+                matrix_reuse_steps: 0,
+                ..Options::new(0.1)
+            },
+            "matrix_reuse_steps",
+        ),
+        (
+            Options {
+                slow_contraction: 1.5,
+                ..Options::new(0.1)
+            },
+            "slow_contraction",
         ),
     ] {
         let err = integrate(&mut m, &[0.0], &[0.0], 0.0, 1, &opt, cont).unwrap_err();

@@ -71,7 +71,6 @@ fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
     p.floor_height = item(d, "floor_height", p.floor_height)?;
     p.irregularity_ramp = item(d, "irregularity_ramp", p.irregularity_ramp)?;
     p.wind_ramp = item(d, "wind_ramp", p.wind_ramp)?;
-    p.tangent_refresh = item(d, "tangent_refresh", p.tangent_refresh)?;
     Ok(p)
 }
 
@@ -80,6 +79,7 @@ fn run_options(d: &Bound<'_, PyDict>) -> PyResult<RunOptions> {
     integrator.params = Params::chung_hulbert(item(d, "rho_inf", 0.9)?).map_err(to_py)?;
     integrator.rel_tol = item(d, "rel_tol", integrator.rel_tol)?;
     integrator.max_iterations = item(d, "max_iterations", integrator.max_iterations)?;
+    integrator.matrix_reuse_steps = item(d, "matrix_reuse_steps", integrator.matrix_reuse_steps)?;
     Ok(RunOptions {
         integrator,
         statics: StaticOptions::default(),

@@ -41,12 +41,14 @@ impl Lu {
                 }
                 perm.swap(col, pivot_row);
             }
-            for i in col + 1..n {
-                let l = a[i * n + col] / pivot;
-                a[i * n + col] = l;
+            let (upper, lower) = a.split_at_mut((col + 1) * n);
+            let pivots = &upper[col * n + col + 1..col * n + n];
+            for row in lower.chunks_exact_mut(n) {
+                let l = row[col] / pivot;
+                row[col] = l;
                 if l != 0.0 {
-                    for j in col + 1..n {
-                        a[i * n + j] -= l * a[col * n + j];
+                    for (x, p) in row[col + 1..].iter_mut().zip(pivots) {
+                        *x -= l * p;
                     }
                 }
             }
@@ -59,18 +61,32 @@ impl Lu {
         self.n
     }
 
+    /// The inverse, column-major (column `j` is `A⁻¹ e_j`).
+    pub fn inverse(&self) -> Vec<f64> {
+        let n = self.n;
+        let (mut inverse, mut work) = (vec![0.0; n * n], vec![0.0; n]);
+        for (j, column) in inverse.chunks_exact_mut(n).enumerate() {
+            column[j] = 1.0;
+            self.solve_in_place(column, &mut work);
+        }
+        inverse
+    }
+
     /// Solves `A x = b` in place (`b` of length `n`), using `work` (length `n`).
     pub fn solve_in_place(&self, b: &mut [f64], work: &mut [f64]) {
         let n = self.n;
         for (i, w) in work.iter_mut().enumerate().take(n) {
             *w = b[self.perm[i]];
         }
+        let work = &mut work[..n];
         for i in 0..n {
-            let s: f64 = (0..i).map(|j| self.lu[i * n + j] * work[j]).sum();
+            let row = &self.lu[i * n..i * n + i];
+            let s: f64 = row.iter().zip(&work[..i]).map(|(l, w)| l * w).sum();
             work[i] -= s;
         }
         for i in (0..n).rev() {
-            let s: f64 = (i + 1..n).map(|j| self.lu[i * n + j] * work[j]).sum();
+            let row = &self.lu[i * n + i + 1..(i + 1) * n];
+            let s: f64 = row.iter().zip(&work[i + 1..]).map(|(u, w)| u * w).sum();
             work[i] = (work[i] - s) / self.lu[i * n + i];
         }
         b[..n].copy_from_slice(&work[..n]);
@@ -82,7 +98,9 @@ impl Lu {
 enum FactoredBlock {
     /// Reciprocal of the diagonal.
     Diagonal(Vec<f64>),
-    Dense(Lu),
+    /// The LU and the explicit inverse, column-major (column `j` is `S⁻¹ e_j`): a sparse
+    /// right-hand side then costs one column per nonzero instead of a full solve.
+    Dense { lu: Lu, inverse: Vec<f64> },
 }
 
 /// `S = c_m M + c_c C + c_k K` of a [`LinearSystem`], factored block by block.
@@ -90,6 +108,8 @@ enum FactoredBlock {
 pub struct BlockFactor {
     n: usize,
     blocks: Vec<(usize, FactoredBlock)>,
+    /// Index of the block that holds each DOF.
+    owner: Vec<usize>,
     work: Vec<f64>,
 }
 
@@ -125,16 +145,55 @@ impl BlockFactor {
                 }
                 Block::Dense { size, .. } => {
                     largest = largest.max(*size);
-                    FactoredBlock::Dense(Lu::new(*size, s, what)?)
+                    let lu = Lu::new(*size, s, what)?;
+                    let inverse = lu.inverse();
+                    FactoredBlock::Dense { lu, inverse }
                 }
             };
             blocks.push((o, fb));
         }
+        let mut owner = vec![0; sys.n()];
+        for (k, (b, &o)) in sys.blocks().iter().zip(sys.offsets()).enumerate() {
+            owner[o..o + b.size()].fill(k);
+        }
         Ok(Self {
             n: sys.n(),
             blocks,
+            owner,
             work: vec![0.0; largest],
         })
+    }
+
+    /// The DOF range `lo..hi` of the blocks a sparse row touches (where `S⁻¹ rowᵀ` may be
+    /// nonzero); empty for an empty row.
+    pub fn span_of(&self, row: &SparseRow) -> std::ops::Range<usize> {
+        let (mut lo, mut hi) = (usize::MAX, 0);
+        for &i in &row.index {
+            let (o, fb) = &self.blocks[self.owner[i]];
+            let size = match fb {
+                FactoredBlock::Diagonal(inv) => inv.len(),
+                FactoredBlock::Dense { lu, .. } => lu.n(),
+            };
+            (lo, hi) = (lo.min(*o), hi.max(o + size));
+        }
+        if lo < hi { lo..hi } else { 0..0 }
+    }
+
+    /// `out += S⁻¹ rowᵀ` for a sparse row: touches only the blocks the row touches.
+    pub fn add_solved_row(&self, row: &SparseRow, out: &mut [f64]) {
+        for (&i, &w) in row.index.iter().zip(&row.value) {
+            let (o, fb) = &self.blocks[self.owner[i]];
+            match fb {
+                FactoredBlock::Diagonal(inv) => out[i] += w * inv[i - o],
+                FactoredBlock::Dense { lu, inverse } => {
+                    let s = lu.n();
+                    let column = &inverse[(i - o) * s..(i - o + 1) * s];
+                    for (x, c) in out[*o..*o + s].iter_mut().zip(column) {
+                        *x += w * c;
+                    }
+                }
+            }
+        }
     }
 
     /// Number of DOFs.
@@ -151,7 +210,7 @@ impl BlockFactor {
                         *x *= d;
                     }
                 }
-                FactoredBlock::Dense(lu) => {
+                FactoredBlock::Dense { lu, .. } => {
                     let s = lu.n();
                     lu.solve_in_place(&mut b[*o..*o + s], &mut self.work[..s]);
                 }
@@ -160,26 +219,122 @@ impl BlockFactor {
     }
 }
 
-/// Scratch space for the Woodbury solve `(S + Bᵀ W B) x = b`, kept between Newton
-/// iterations so that a step allocates only when the tangent's rank grows.
+/// The Woodbury factorization of `S + Bᵀ W B` for a low-rank tangent, kept so that Newton
+/// iterations (and steps, while the tangent holds) reuse it: [`WoodburyWork::factor`] once,
+/// then [`WoodburyWork::apply`] per right-hand side. Allocates only when the rank grows.
 #[derive(Debug, Clone, Default)]
 pub struct WoodburyWork {
-    /// `Z = S⁻¹ Bᵀ`, column `j` at `z[j*n..(j+1)*n]`.
+    rows: Vec<SparseRow>,
+    /// `Z = S⁻¹ Bᵀ`, column `j` at `z[j*n..(j+1)*n]`, nonzero only in `spans[j]`.
     z: Vec<f64>,
+    spans: Vec<std::ops::Range<usize>>,
+    /// `W`, dense `r × r`, and its block sizes.
+    w: Vec<f64>,
+    sizes: Vec<usize>,
+    /// LU of the capacitance matrix `I + W B Z` (`None`: rank 0).
+    capacitance: Option<Lu>,
     bz: Vec<f64>,
-    bx: Vec<f64>,
-    g: Vec<f64>,
     y: Vec<f64>,
+    wy: Vec<f64>,
     work: Vec<f64>,
 }
 
 impl WoodburyWork {
-    /// Solves `(S + Bᵀ W B) x = b` in place, with `S` factored in `s`, `rows` the rows of
-    /// `B` and `w` the dense `r × r` middle matrix, block-diagonal with the block `sizes`
-    /// (one block of size `r` if they do not add up to `r`). Uses
-    /// `x = S⁻¹b − Z (I + W B Z)⁻¹ W B S⁻¹ b` with `Z = S⁻¹ Bᵀ`, which needs no inverse of
-    /// `W` (a contact that opens has `W = 0`); the products with `W` run block by block.
-    /// Errors with `Singular` if the `r × r` capacitance matrix is singular.
+    /// Factors `S + Bᵀ W B` with `S` factored in `s`, `rows` the rows of `B` and `w` the
+    /// dense `r × r` middle matrix, block-diagonal with the block `sizes` (one block of size
+    /// `r` if they do not add up to `r`). Uses `x = S⁻¹b − Z (I + W B Z)⁻¹ W B S⁻¹ b` with
+    /// `Z = S⁻¹ Bᵀ`, which needs no inverse of `W` (a contact that opens has `W = 0`); the
+    /// products with `W` run block by block. Errors with `Singular` if the `r × r`
+    /// capacitance matrix is singular.
+    pub fn factor(
+        &mut self,
+        s: &BlockFactor,
+        rows: &[SparseRow],
+        sizes: &[usize],
+        w: &[f64],
+    ) -> Result<()> {
+        let (n, r) = (s.n(), rows.len());
+        self.rows.resize_with(r, SparseRow::default);
+        for (mine, row) in self.rows.iter_mut().zip(rows) {
+            mine.clone_from(row); // reuses the allocations
+        }
+        self.w.clear();
+        self.w.extend_from_slice(w);
+        self.sizes.clear();
+        if sizes.iter().sum::<usize>() == r {
+            self.sizes.extend_from_slice(sizes);
+        } else {
+            self.sizes.push(r);
+        }
+        self.capacitance = None;
+        if r == 0 {
+            return Ok(());
+        }
+        self.z.clear();
+        self.z.resize(n * r, 0.0);
+        self.spans.clear();
+        for (row, col) in rows.iter().zip(self.z.chunks_exact_mut(n)) {
+            s.add_solved_row(row, col);
+            self.spans.push(s.span_of(row));
+        }
+        // B Z (r × r), then G = I + W (B Z), block rows of W only.
+        self.bz.clear();
+        self.bz.resize(r * r, 0.0);
+        for (i, row) in rows.iter().enumerate() {
+            for (j, col) in self.z.chunks_exact(n).enumerate() {
+                self.bz[i * r + j] = row.dot(col);
+            }
+        }
+        // Row i of W B Z is Σ_k W_ik (B Z)_k over i's block: row-wise axpys.
+        let mut g = vec![0.0; r * r];
+        let mut start = 0;
+        for &size in &self.sizes {
+            for i in start..start + size {
+                let gi = &mut g[i * r..(i + 1) * r];
+                for k in start..start + size {
+                    let wik = w[i * r + k];
+                    if wik != 0.0 {
+                        for (x, b) in gi.iter_mut().zip(&self.bz[k * r..(k + 1) * r]) {
+                            *x += wik * b;
+                        }
+                    }
+                }
+                gi[i] += 1.0;
+            }
+            start += size;
+        }
+        self.capacitance = Some(Lu::new(r, g, "Woodbury capacitance matrix")?);
+        Ok(())
+    }
+
+    /// Solves `(S + Bᵀ W B) x = b` in place with the factorization of [`Self::factor`]
+    /// (rank 0 before any factor: `S x = b`).
+    pub fn apply(&mut self, s: &mut BlockFactor, b: &mut [f64]) {
+        s.solve_in_place(b);
+        let Some(lu) = &self.capacitance else { return };
+        let (n, r) = (s.n(), self.rows.len());
+        self.y.clear();
+        self.y.extend(self.rows.iter().map(|row| row.dot(b)));
+        self.wy.clear();
+        self.wy.resize(r, 0.0);
+        let mut start = 0;
+        for &size in &self.sizes {
+            for i in start..start + size {
+                let wi = &self.w[i * r..(i + 1) * r];
+                self.wy[i] = (start..start + size).map(|k| wi[k] * self.y[k]).sum();
+            }
+            start += size;
+        }
+        self.work.resize(r, 0.0);
+        lu.solve_in_place(&mut self.wy, &mut self.work);
+        for ((&yj, col), span) in self.wy.iter().zip(self.z.chunks_exact(n)).zip(&self.spans) {
+            for (bi, zi) in b[span.clone()].iter_mut().zip(&col[span.clone()]) {
+                *bi -= yj * zi;
+            }
+        }
+    }
+
+    /// [`Self::factor`] then [`Self::apply`]: one solve with a fresh factorization.
     pub fn solve(
         &mut self,
         s: &mut BlockFactor,
@@ -188,64 +343,8 @@ impl WoodburyWork {
         w: &[f64],
         b: &mut [f64],
     ) -> Result<()> {
-        let (n, r) = (s.n(), rows.len());
-        s.solve_in_place(b);
-        if r == 0 {
-            return Ok(());
-        }
-        let whole = [r];
-        let sizes = if sizes.iter().sum::<usize>() == r {
-            sizes
-        } else {
-            &whole[..]
-        };
-        self.z.clear();
-        self.z.resize(n * r, 0.0);
-        for (j, row) in rows.iter().enumerate() {
-            let col = &mut self.z[j * n..(j + 1) * n];
-            row.add_scaled_to(1.0, col);
-            s.solve_in_place(col);
-        }
-        // B Z (r × r), then G = I + W (B Z), block rows of W only.
-        self.bz.clear();
-        self.bz.resize(r * r, 0.0);
-        for (i, row) in rows.iter().enumerate() {
-            for j in 0..r {
-                self.bz[i * r + j] = row.dot(&self.z[j * n..(j + 1) * n]);
-            }
-        }
-        self.g.clear();
-        self.g.resize(r * r, 0.0);
-        self.bx.clear();
-        self.bx.extend(rows.iter().map(|row| row.dot(b)));
-        self.y.clear();
-        self.y.resize(r, 0.0);
-        let mut start = 0;
-        for &size in sizes {
-            let block = start..start + size;
-            for i in block.clone() {
-                let wi = &w[i * r..(i + 1) * r];
-                for j in 0..r {
-                    let wbz: f64 = block.clone().map(|k| wi[k] * self.bz[k * r + j]).sum();
-                    self.g[i * r + j] = wbz + if i == j { 1.0 } else { 0.0 };
-                }
-                self.y[i] = block.clone().map(|k| wi[k] * self.bx[k]).sum();
-            }
-            start += size;
-        }
-        let lu = Lu::new(
-            r,
-            std::mem::take(&mut self.g),
-            "Woodbury capacitance matrix",
-        )?;
-        self.work.resize(r, 0.0);
-        lu.solve_in_place(&mut self.y, &mut self.work);
-        for (j, &yj) in self.y.iter().enumerate() {
-            for (bi, zi) in b.iter_mut().zip(&self.z[j * n..(j + 1) * n]) {
-                *bi -= yj * zi;
-            }
-        }
-        self.g = lu.lu;
+        self.factor(s, rows, sizes, w)?;
+        self.apply(s, b);
         Ok(())
     }
 }

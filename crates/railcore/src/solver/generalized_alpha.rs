@@ -21,6 +21,13 @@
 //! `S + Bᵀ W B`, `S = (1−αm)/(βh²) M + (1−αf)γ/(βh) C + (1−αf) K` (constant: factored once
 //! per run, block by block) and `W = (1−αf) [K_t + γ/(βh) C_t]` from the force's low-rank
 //! [`Tangent`](super::Tangent), applied with Woodbury.
+//!
+//! The Woodbury factorization is the costly part of an iteration, so it is kept (modified
+//! Newton): for the later iterations of a step, and for up to
+//! [`Options::matrix_reuse_steps`] steps while Newton contracts; an iteration that reduces
+//! the residual by less than [`Options::slow_contraction`] asks for a fresh tangent at the
+//! next one. The converged state is the same within the tolerances: only the path to it
+//! changes.
 
 use std::ops::ControlFlow;
 
@@ -105,6 +112,12 @@ pub struct Options {
     pub abs_tol: f64,
     /// Newton corrections allowed per step before the step fails.
     pub max_iterations: usize,
+    /// Steps a factored Newton matrix is reused while Newton contracts (1: a fresh tangent
+    /// at the first iteration of every step) [default, assumed: 20].
+    pub matrix_reuse_steps: usize,
+    /// Residual ratio between two iterations from which the next iteration factors a fresh
+    /// tangent (0 with `matrix_reuse_steps = 1`: full Newton) [default, assumed: 0.25].
+    pub slow_contraction: f64,
 }
 
 impl Options {
@@ -117,6 +130,8 @@ impl Options {
             rel_tol: 1e-9,
             abs_tol: 1e-9,
             max_iterations: 20,
+            matrix_reuse_steps: 20,
+            slow_contraction: 0.25,
         }
     }
 
@@ -124,14 +139,19 @@ impl Options {
         positive("dt", self.dt)?;
         positive("rel_tol", self.rel_tol)?;
         positive("abs_tol", self.abs_tol)?;
-        if self.max_iterations == 0 {
-            return Err(Error::InvalidArgument {
-                name: "max_iterations",
-                value: 0.0,
-                reason: "must be >= 1",
-            });
+        for (name, value) in [
+            ("max_iterations", self.max_iterations),
+            ("matrix_reuse_steps", self.matrix_reuse_steps),
+        ] {
+            if value == 0 {
+                return Err(Error::InvalidArgument {
+                    name,
+                    value: 0.0,
+                    reason: "must be >= 1",
+                });
+            }
         }
-        Ok(())
+        unit_interval("slow_contraction", self.slow_contraction)
     }
 }
 
@@ -161,6 +181,8 @@ pub struct Summary {
     /// Newton corrections over the whole run, and the most in one step.
     pub total_iterations: usize,
     pub max_iterations_in_step: usize,
+    /// Factorizations of the Newton matrix (fresh tangents) over the run.
+    pub factorizations: usize,
 }
 
 /// The state and scratch of a run.
@@ -180,6 +202,11 @@ struct Run {
     w: Vec<f64>,
     tangent: Tangent,
     woodbury: WoodburyWork,
+    /// Steps since the Newton matrix was factored (`None`: never).
+    matrix_age: Option<usize>,
+    /// The next iteration factors a fresh tangent.
+    refresh: bool,
+    factorizations: usize,
 }
 
 /// Integrates `model` from `(t0, q0, v0)` over `n_steps` steps of `options.dt`.
@@ -214,6 +241,7 @@ pub fn integrate<M: Model>(
         stopped: false,
         total_iterations: 0,
         max_iterations_in_step: 0,
+        factorizations: 0,
     };
     let first = StepState {
         step: 0,
@@ -238,6 +266,7 @@ pub fn integrate<M: Model>(
         summary.t_end = t1;
         summary.total_iterations += iterations;
         summary.max_iterations_in_step = summary.max_iterations_in_step.max(iterations);
+        summary.factorizations = run.factorizations;
         let state = StepState {
             step,
             t: t1,
@@ -274,6 +303,9 @@ impl Run {
             w: Vec::new(),
             tangent: Tangent::new(),
             woodbury: WoodburyWork::default(),
+            matrix_age: None,
+            refresh: true,
+            factorizations: 0,
         }
     }
 
@@ -307,11 +339,18 @@ impl Run {
         for i in 0..self.q.len() {
             self.q1[i] = self.q[i] + h * self.v[i] + 0.5 * h * h * self.a[i];
         }
+        match self.matrix_age {
+            Some(age) if age + 1 < options.matrix_reuse_steps => self.matrix_age = Some(age + 1),
+            _ => self.refresh = true,
+        }
         let mut residual = f64::INFINITY;
         for iteration in 0..=options.max_iterations {
             self.kinematics(p, h);
             self.tangent.clear();
-            model.force(ta, &self.qa, &self.va, &mut self.f, Some(&mut self.tangent))?;
+            let fresh = self.refresh;
+            let tangent = if fresh { Some(&mut self.tangent) } else { None };
+            model.force(ta, &self.qa, &self.va, &mut self.f, tangent)?;
+            let previous = residual;
             let scale;
             (residual, scale) = self.residual(model);
             if !residual.is_finite() {
@@ -323,21 +362,19 @@ impl Run {
             if iteration == options.max_iterations {
                 break;
             }
+            if fresh {
+                self.factor(s, p.effective(h))
+                    .map_err(|_| solver_error("singular Newton matrix", t1, iteration, residual))?;
+            }
+            // A matrix that no longer contracts well is refreshed at the next iteration
+            // (`slow_contraction = 0`: at every iteration, full Newton).
+            self.refresh =
+                options.slow_contraction == 0.0 || residual > options.slow_contraction * previous;
             // Newton correction: (S + Bᵀ W B) Δ = −R.
-            let (_, cc, ck) = p.effective(h);
-            self.tangent.combined(ck, cc, &mut self.w);
             for x in self.r.iter_mut() {
                 *x = -*x;
             }
-            self.woodbury
-                .solve(
-                    s,
-                    &self.tangent.rows,
-                    &self.tangent.sizes,
-                    &self.w,
-                    &mut self.r,
-                )
-                .map_err(|_| solver_error("singular Newton matrix", t1, iteration, residual))?;
+            self.woodbury.apply(s, &mut self.r);
             for (q, d) in self.q1.iter_mut().zip(&self.r) {
                 *q += d;
             }
@@ -355,6 +392,17 @@ impl Run {
             options.max_iterations,
             residual,
         ))
+    }
+
+    /// Factors the Newton matrix `S + Bᵀ W B` with the tangent just evaluated.
+    fn factor(&mut self, s: &BlockFactor, (_, cc, ck): (f64, f64, f64)) -> Result<()> {
+        self.tangent.combined(ck, cc, &mut self.w);
+        self.woodbury
+            .factor(s, &self.tangent.rows, &self.tangent.sizes, &self.w)?;
+        self.matrix_age = Some(0);
+        self.refresh = false;
+        self.factorizations += 1;
+        Ok(())
     }
 
     /// `a₁`, `v₁` from `q₁` (Newmark), and the intermediate-point states.

@@ -1,8 +1,9 @@
 //! The coupled system the solver advances ([`CoupledSystem`]): the car's linear matrices
 //! and the bridge's modal block, plus the nonlinear forces — suspension nonlinearities,
 //! wheel–rail contact of the four wheelsets against rails that follow the deck and the
-//! irregularities, and the held wind loads. The contact tangent is a finite difference in
-//! each wheelset's 11 contact coordinates, cached for a few steps.
+//! irregularities, and the held wind loads. The contact tangent is a forward difference in
+//! each wheelset's 11 contact coordinates, computed only when the solver asks for a fresh
+//! Newton matrix (it reuses its factorization for several steps).
 
 use crate::bridge::{Bridge, Rail, RailRows};
 use crate::contact::{RailPair, RailState, WheelsetContact, WheelsetForces, WheelsetState};
@@ -47,8 +48,6 @@ pub struct CoupledSystem<'a> {
     pub(super) nv: usize,
     pub(super) wheelsets: [WheelsetDofs; WHEELSETS],
     rows: [RailRows; 2],
-    tangents: Vec<Option<(f64, ContactTangent)>>,
-    dt_hint: f64,
     /// In the static step, springs on the DOFs that nothing holds at rest (wheelset spin,
     /// car-body x): exact, since no force depends on them there (their solution is 0).
     pub(super) static_mode: bool,
@@ -106,8 +105,6 @@ impl<'a> CoupledSystem<'a> {
             nv,
             wheelsets,
             rows: Default::default(),
-            tangents: vec![None; WHEELSETS],
-            dt_hint: 0.0,
             static_mode: false,
             static_velocity: Vec::new(),
             midspan,
@@ -205,7 +202,9 @@ impl<'a> CoupledSystem<'a> {
         ])
     }
 
-    /// `K_t = −∂g/∂s`, `C_t = −∂g/∂ṡ` by central differences in the contact coordinates.
+    /// `K_t = −∂g/∂s`, `C_t = −∂g/∂ṡ` by forward differences in the contact coordinates:
+    /// the tangent only steers Newton, so first-order accuracy is enough, at half the cost
+    /// of central differences.
     fn contact_tangent(&self, ws: &WheelsetState, rails: &RailPair) -> Result<ContactTangent> {
         let mut out = ContactTangent {
             k: [0.0; R * R],
@@ -213,20 +212,17 @@ impl<'a> CoupledSystem<'a> {
         };
         const DX: f64 = 1e-7; // m or rad: well inside the smooth range of the tables
         const DV: f64 = 1e-5; // m/s or rad/s
+        let g0 = self.contact_coordinates_force(ws, rails)?;
         for col in 0..R {
             for (rate, step) in [(false, DX), (true, DV)] {
                 let (mut wp, mut rp) = (*ws, *rails);
-                let (mut wm, mut rm) = (*ws, *rails);
-                if !perturb(&mut wp, &mut rp, col, rate, step)
-                    || !perturb(&mut wm, &mut rm, col, rate, -step)
-                {
+                if !perturb(&mut wp, &mut rp, col, rate, step) {
                     continue;
                 }
                 let gp = self.contact_coordinates_force(&wp, &rp)?;
-                let gm = self.contact_coordinates_force(&wm, &rm)?;
                 let target = if rate { &mut out.c } else { &mut out.k };
                 for row in 0..R {
-                    target[row * R + col] = -(gp[row] - gm[row]) / (2.0 * step);
+                    target[row * R + col] = -(gp[row] - g0[row]) / step;
                 }
             }
         }
@@ -284,19 +280,8 @@ impl<'a> CoupledSystem<'a> {
             }
         }
         if let Some(tangent) = tangent {
-            let refresh = self.params.tangent_refresh.max(1) as f64 * self.dt_hint;
-            let stale = match &self.tangents[i] {
-                Some((t_made, _)) => (t - t_made).abs() > refresh,
-                None => true,
-            };
-            if stale {
-                let fresh = self.contact_tangent(&ws, &rails)?;
-                self.tangents[i] = Some((t, fresh));
-            }
-            if let Some((_, ct)) = &self.tangents[i] {
-                let (k, c) = (ct.k, ct.c);
-                tangent.push_block(self.contact_rows(i), &k, &c);
-            }
+            let ct = self.contact_tangent(&ws, &rails)?;
+            tangent.push_block(self.contact_rows(i), &ct.k, &ct.c);
         }
         Ok(())
     }
@@ -329,11 +314,6 @@ impl<'a> CoupledSystem<'a> {
                 f[self.nv + j] += mix(w.deck[j0 * p + j], w.deck[j1 * p + j]);
             }
         }
-    }
-
-    /// The integration step, used to time the refresh of the contact tangent.
-    pub fn set_step(&mut self, dt: f64) {
-        self.dt_hint = dt;
     }
 }
 

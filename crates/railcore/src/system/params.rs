@@ -22,9 +22,6 @@ pub struct SystemParams {
     /// motion), and the running car takes up the wind smoothly on the approach
     /// [default, assumed: 0.5 s].
     pub wind_ramp: f64,
-    /// Steps between refreshes of the finite-difference contact tangent (a slightly stale
-    /// tangent only slows Newton down, it does not change the converged state).
-    pub tangent_refresh: usize,
 }
 
 impl Default for SystemParams {
@@ -37,7 +34,6 @@ impl Default for SystemParams {
             floor_height: 1.26,
             irregularity_ramp: 20.0,
             wind_ramp: 0.5,
-            tangent_refresh: 10,
         }
     }
 }

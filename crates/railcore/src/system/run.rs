@@ -47,6 +47,8 @@ pub struct RunResult {
     pub static_iterations: usize,
     pub steps: usize,
     pub newton_iterations: usize,
+    /// Factorizations of the Newton matrix (fresh contact tangents).
+    pub factorizations: usize,
 }
 
 /// The static state a run starts from: the car at rest on the track under gravity (and
@@ -100,7 +102,6 @@ pub fn equilibrium(system: &mut CoupledSystem<'_>, options: &StaticOptions) -> R
 /// integrator, recording the channels. A derailment or a failure stops the run and keeps
 /// the channels recorded so far; only errors before the first step are returned as `Err`.
 pub fn simulate(system: &mut CoupledSystem<'_>, options: &RunOptions) -> Result<RunResult> {
-    system.set_step(options.integrator.dt);
     let start = equilibrium(system, &options.statics)?;
     simulate_from(system, &start, options)
 }
@@ -112,7 +113,6 @@ pub fn simulate_from(
     start: &Equilibrium,
     options: &RunOptions,
 ) -> Result<RunResult> {
-    system.set_step(options.integrator.dt);
     let mut channels = Channels::layout();
     let record_every = options.record_every.max(1);
     let mut status = Status::Completed;
@@ -145,11 +145,15 @@ pub fn simulate_from(
             }
         },
     );
-    let (steps, newton_iterations) = match outcome {
-        Ok(summary) => (summary.steps, summary.total_iterations),
+    let (steps, newton_iterations, factorizations) = match outcome {
+        Ok(summary) => (
+            summary.steps,
+            summary.total_iterations,
+            summary.factorizations,
+        ),
         Err(error) => {
             status = Status::Failed(error);
-            (channels.time.len() * record_every, 0)
+            (channels.time.len() * record_every, 0, 0)
         }
     };
     Ok(RunResult {
@@ -159,6 +163,7 @@ pub fn simulate_from(
         static_iterations: start.iterations,
         steps,
         newton_iterations,
+        factorizations,
     })
 }
 
