@@ -16,8 +16,11 @@
 
 pub mod channels;
 pub mod coupled;
+pub mod modes;
 pub mod params;
+pub mod quadratic_eigen;
 pub mod run;
+pub mod stability;
 pub mod wind_loads;
 
 pub use channels::Channels;

@@ -1,0 +1,115 @@
+//! Nonlinear stability of the CRH3 car on straight rigid track: a lateral kick of the
+//! wheelsets decays at 60 m/s; the nonlinear critical speed (decaying vs sustained
+//! oscillation after the kick), searched by bisection, lies above the study speeds.
+
+use railcore::bridge::{Bridge, BridgeParams};
+use railcore::contact::profile::parse_simpack;
+use railcore::contact::{ContactParams, WheelsetContact};
+use railcore::system::SystemParams;
+use railcore::system::stability::{KickOptions, kicked_run, nonlinear_critical_speed};
+use railcore::vehicle::{DofSet, Vehicle, VehicleParams};
+
+fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
+    let path = format!(
+        "{}/../../tests/data/contact_mbench/profiles/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
+}
+
+fn parts() -> (Vehicle, Bridge, WheelsetContact) {
+    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
+    let bridge = Bridge::new(BridgeParams {
+        spans: 1,
+        ..BridgeParams::default()
+    })
+    .unwrap();
+    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
+    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
+    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
+    (vehicle, bridge, contact)
+}
+
+fn at_60(kick: f64) -> railcore::system::stability::KickResponse {
+    let (vehicle, bridge, contact) = parts();
+    let options = KickOptions {
+        kick,
+        duration: 2.0,
+        window: 0.5,
+        ..KickOptions::default()
+    };
+    let params = SystemParams {
+        x_start: -200.0,
+        ..SystemParams::default()
+    };
+    kicked_run(&vehicle, &bridge, &contact, params, &options).unwrap()
+}
+
+#[test]
+fn kicked_car_at_60_m_per_s_decays_after_a_small_kick() {
+    // 0.01 m/s moves the wheelsets by ~0.03 mm: inside the range where the contact is
+    // linear (the rolling-radius difference is linear to |y| ≈ 0.1 mm on S1002/UIC60 1:40).
+    let r = at_60(0.01);
+    assert!(r.completed);
+    assert!(r.first > 1e-5, "first-window envelope {} m", r.first);
+    assert!(r.ratio() < 0.2, "envelope {} m -> {} m", r.first, r.last);
+}
+
+#[test]
+fn a_larger_kick_at_60_m_per_s_settles_on_a_half_millimetre_limit_cycle() {
+    // 0.1 m/s carries the wheelsets past |y| ≈ 0.2 mm, where the rolling-radius difference
+    // of S1002 on UIC60 1:40 steepens (rigid conicity 0.11 at ±0.1 mm, 0.55 at ±0.5 mm):
+    // the oscillation neither decays nor grows but stays at about ±0.5 mm (4 Hz). This pins
+    // the finding reported in docs/vehicle-on-track.md; a change of the contact that
+    // removes it should fail here and update the report.
+    let r = at_60(0.1);
+    assert!(r.completed);
+    assert!(r.ratio() > 0.8, "envelope {} m -> {} m", r.first, r.last);
+    assert!(
+        r.last > 3e-4 && r.last < 1e-3,
+        "limit-cycle envelope {} m",
+        r.last
+    );
+}
+
+fn search(kick: f64, speeds: (f64, f64)) -> Option<f64> {
+    let (vehicle, bridge, contact) = parts();
+    let options = KickOptions {
+        kick,
+        ..KickOptions::default()
+    };
+    let (critical, runs) = nonlinear_critical_speed(
+        &vehicle,
+        &bridge,
+        &contact,
+        SystemParams::default(),
+        &options,
+        speeds,
+        2.0,
+    )
+    .unwrap();
+    for r in &runs {
+        eprintln!(
+            "kick {kick} m/s, V = {:6.2} m/s: envelope {:.5} -> {:.5} m (ratio {:.3}, completed {})",
+            r.speed,
+            r.first,
+            r.last,
+            r.ratio(),
+            r.completed
+        );
+    }
+    eprintln!("kick {kick} m/s: nonlinear critical speed {critical:?} m/s");
+    critical
+}
+
+#[test]
+fn nonlinear_critical_speeds_for_a_small_and_a_large_kick() {
+    // Inside the linear range of the contact the nonlinear search finds the linear critical
+    // speed (132.2 m/s, tests/system_modes.rs) within the bisection tolerance and the bias of
+    // the decay criterion (a mode with ζ ≈ 0.002 below it still counts as sustained).
+    let small = search(0.01, (60.0, 200.0)).expect("unstable by 200 m/s");
+    assert!((small - 132.2).abs() < 6.0, "small kick: {small} m/s");
+    // A 0.1 m/s kick finds the half-millimetre limit cycle well below the study speeds.
+    let large = search(0.1, (20.0, 160.0)).expect("unstable by 160 m/s");
+    assert!(large > 20.0 && large < 60.0, "large kick: {large} m/s");
+}
