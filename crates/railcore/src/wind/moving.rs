@@ -151,10 +151,30 @@ impl MovingFrame {
     }
 
     fn cross_from_phases(&self, n: f64, dx: f64, phases: &[(f64, f64)]) -> Complex64 {
+        let (sym, anti) = self.kernel_terms(n);
+        self.cross_from_terms(n, dx, &sym, &anti, phases)
+    }
+
+    /// Per cell, `psd·(K₋ + K₊)` and `psd·(K₊ − K₋)` at `n`: the parts of the
+    /// cross-spectrum that do not depend on the separation.
+    fn kernel_terms(&self, n: f64) -> (Vec<f64>, Vec<f64>) {
+        self.weights(n)
+            .map(|(minus, plus, cell)| (cell.psd * (minus + plus), cell.psd * (plus - minus)))
+            .unzip()
+    }
+
+    fn cross_from_terms(
+        &self,
+        n: f64,
+        dx: f64,
+        sym: &[f64],
+        anti: &[f64],
+        phases: &[(f64, f64)],
+    ) -> Complex64 {
         let (mut re, mut im) = (0.0, 0.0);
-        for ((minus, plus, cell), (cos, sin)) in self.weights(n).zip(phases) {
-            re += cell.psd * (minus + plus) * cos;
-            im += cell.psd * (plus - minus) * sin;
+        for ((s, a), (cos, sin)) in sym.iter().zip(anti).zip(phases) {
+            re += s * cos;
+            im += a * sin;
         }
         let common = Complex64::from_polar(1.0, 2.0 * PI * n * dx / self.speed);
         2.0 * Complex64::new(re, im) * common
@@ -169,7 +189,8 @@ impl MovingFrame {
     }
 
     /// [`cross_spectrum`](Self::cross_spectrum) on the grid `n × dx` (n-major), in parallel.
-    /// The phase tables of each `dx` are built once and shared by all frequencies.
+    /// The phase tables of each `dx` are built once and shared by all frequencies, the kernel
+    /// terms of each frequency once and shared by all separations.
     pub fn cross_spectra(&self, n: &[f64], dx: &[f64], threads: usize) -> Result<Vec<Complex64>> {
         check_frequencies(n)?;
         all_finite("dx", dx)?;
@@ -177,9 +198,11 @@ impl MovingFrame {
             let tables: Vec<Vec<(f64, f64)>> = dx.par_iter().map(|&d| self.phases(d)).collect();
             n.par_iter()
                 .flat_map_iter(|&f| {
+                    let (sym, anti) = self.kernel_terms(f);
                     dx.iter()
                         .zip(&tables)
-                        .map(move |(&d, table)| self.cross_from_phases(f, d, table))
+                        .map(|(&d, table)| self.cross_from_terms(f, d, &sym, &anti, table))
+                        .collect::<Vec<_>>()
                 })
                 .collect()
         })
