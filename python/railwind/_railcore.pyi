@@ -221,3 +221,27 @@ def simulate_coupled(
     car_loads: list[NDArray[np.float64]] | None = None,
     deck_loads: list[NDArray[np.float64]] | None = None,
 ) -> dict[str, Any]: ...
+
+# --- the car on rigid track (railcore::system::modes) ---
+
+def modes_on_track(
+    vehicle: dict[str, float],
+    dofs: int,
+    wheel: ProfileData,
+    rail: ProfileData,
+    contact: dict[str, Any],
+    speed: float,
+) -> tuple[
+    NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], list[str], NDArray[np.float64]
+]: ...
+def linear_critical_speed_on_track(
+    vehicle: dict[str, float],
+    dofs: int,
+    wheel: ProfileData,
+    rail: ProfileData,
+    contact: dict[str, Any],
+    v_min: float,
+    v_max: float,
+    step: float,
+    tol: float,
+) -> tuple[float, str, float] | None: ...

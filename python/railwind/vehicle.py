@@ -345,6 +345,110 @@ def matrices(params: VehicleParams | None = None, *, dofs: int = 42) -> dict[str
     return {"M": M, "C": C, "K": K, "gravity": gravity, "dofs": tuple(dof_names)}
 
 
+@dataclass(frozen=True)
+class TrackMode:
+    """One damped mode of the car on rigid track, linearized with the coupled contact."""
+
+    index: int
+    """1-based rank: oscillatory modes by damped frequency, then the overdamped roots."""
+    frequency: float
+    """Damped frequency, Hz (0 for an overdamped root)."""
+    natural_frequency: float
+    """``|s| / 2π``, Hz."""
+    damping_ratio: float
+    """``ζ = −Re s / |s|`` (1 for an overdamped root; negative: unstable)."""
+    name: str
+    """Dominant body and motion by kinetic energy, e.g. ``"car body bounce"``."""
+    energy: dict[str, float]
+    """Kinetic-energy shares of ``"carbody"``, ``"bogies"`` and ``"wheelsets"`` (sum 1)."""
+
+    def row(self) -> dict[str, Any]:
+        """The mode as a table row."""
+        return {
+            "mode": self.index,
+            "frequency": self.frequency,
+            "damping_ratio": self.damping_ratio,
+            "name": self.name,
+        } | self.energy
+
+
+def _on_track_args(
+    params: VehicleParams | None, dofs: int, profiles: str, friction: float
+) -> tuple[dict[str, float], int, tuple, tuple, dict[str, float]]:
+    from railwind.contact import Profile
+
+    pairs = {"s1002_uic60": ("s1002", "uic60"), "lma_60n": ("lma", "rail_60n")}
+    choice("profiles", profiles, pairs)
+    wheel, rail = (getattr(Profile, name)() for name in pairs[profiles])
+    flat = _params(params)
+    contact = {"friction": float(friction), "r0": flat["wheelset.radius"]}
+    return flat, _dofs(dofs), wheel._native(), rail._native(), contact
+
+
+def modes_on_track(
+    params: VehicleParams | None = None,
+    *,
+    speed: float = 60.0,
+    dofs: int = 35,
+    profiles: str = "s1002_uic60",
+    friction: float = 0.3,
+) -> list[TrackMode]:
+    """Damped modes of the car standing on straight rigid track at ``speed`` (m/s).
+
+    The car's static equilibrium on the track (with the steady-rolling spins) is linearized
+    with the coupled system's own wheel–rail contact (normal, gravitational and creep
+    stiffness; creep damping ∝ 1/V) and the yaw dampers; the damped, non-symmetric
+    eigenproblem gives each mode's frequency, damping ratio and a name like the paper's
+    Table 3. ``profiles``: ``"s1002_uic60"`` or ``"lma_60n"``; ``friction``: μ.
+    ``params`` defaults to :meth:`VehicleParams.crh3`.
+    """
+    if not speed > 0:
+        raise ConfigError(f"speed must be > 0 m/s, got {speed!r}")
+    args = _on_track_args(params, dofs, profiles, friction)
+    freq, natural, zeta, names, energy = native(_railcore.modes_on_track, *args, float(speed))
+    groups = ("carbody", "bogies", "wheelsets")
+    return [
+        TrackMode(
+            index=j + 1,
+            frequency=float(freq[j]),
+            natural_frequency=float(natural[j]),
+            damping_ratio=float(zeta[j]),
+            name=names[j],
+            energy={g: float(e) for g, e in zip(groups, energy[j], strict=True)},
+        )
+        for j in range(len(names))
+    ]
+
+
+def linear_critical_speed(
+    params: VehicleParams | None = None,
+    *,
+    speeds: tuple[float, float] = (10.0, 300.0),
+    step: float = 10.0,
+    tol: float = 0.1,
+    dofs: int = 35,
+    profiles: str = "s1002_uic60",
+    friction: float = 0.3,
+) -> dict[str, Any] | None:
+    """The lowest speed (m/s) in ``speeds`` at which a mode of :func:`modes_on_track` loses
+    its damping (scanned in steps of ``step``, then bisected to ``tol``), as
+    ``{"speed", "mode", "frequency"}`` (m/s, name, Hz), or ``None`` if every mode stays
+    damped up to ``speeds[1]``."""
+    args = _on_track_args(params, dofs, profiles, friction)
+    found = native(
+        _railcore.linear_critical_speed_on_track,
+        *args,
+        float(speeds[0]),
+        float(speeds[1]),
+        float(step),
+        float(tol),
+    )
+    if found is None:
+        return None
+    speed, mode, frequency = found
+    return {"speed": float(speed), "mode": mode, "frequency": float(frequency)}
+
+
 def _describe(error: ValidationError, source: str) -> str:
     lines = []
     for item in error.errors():

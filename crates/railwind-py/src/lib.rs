@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 
 mod bridge;
 mod contact;
+mod on_track;
 mod system;
 mod track;
 mod vehicle;
@@ -60,6 +61,8 @@ mod _railcore {
     use crate::contact::{
         creep_forces, geometry_sweep, hertz, kalker_coefficients, profile_builtin, profile_read,
     };
+    #[pymodule_export]
+    use crate::on_track::{linear_critical_speed_on_track, modes_on_track};
     #[pymodule_export]
     use crate::system::simulate_coupled;
     #[pymodule_export]

@@ -1,0 +1,140 @@
+//! Bindings of `railcore::system::modes`: the damped modes of the car on rigid track,
+//! linearized with the coupled system's contact, and the linear critical speed. Inputs are
+//! the plain data of the `simulate_coupled` binding (vehicle pairs, profile tuples, contact
+//! dict); no physics here.
+
+use std::collections::HashMap;
+
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use railcore::bridge::{Bridge, BridgeParams};
+use railcore::contact::{ContactParams, WheelsetContact};
+use railcore::solver::StaticOptions;
+use railcore::system::SystemParams;
+use railcore::system::modes::{TrackLinearization, linear_critical_speed, linearize_on_track};
+use railcore::vehicle::Vehicle;
+
+use crate::contact::import as import_profile;
+use crate::vehicle::{dof_set, params as vehicle_params};
+use crate::{dict_value, to_py};
+
+/// A profile as `(kind, y, z, inclination, name)`, as `simulate_coupled` takes it.
+type ProfileIn<'py> = (
+    String,
+    PyReadonlyArray1<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+    f64,
+    String,
+);
+
+/// The contact settings the linearization uses (gauge, inclination, friction, r0); the
+/// creep law stays the default (Shen–Hedrick–Elkins, linear at the static state).
+fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
+    let mut p = ContactParams::default();
+    p.gauge = dict_value(d, "setting", "gauge", p.gauge)?;
+    p.inclination = dict_value(d, "setting", "inclination", p.inclination)?;
+    p.mu = dict_value(d, "setting", "friction", p.mu)?;
+    p.r0 = dict_value(d, "setting", "r0", p.r0)?;
+    Ok(p)
+}
+
+/// `(damped frequency Hz, natural frequency Hz, damping ratio, names, energy shares p × 3)`.
+type TrackModes<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Vec<String>,
+    Bound<'py, PyArray2<f64>>,
+);
+
+/// Builds the car and the contact and linearizes at the equilibrium on the approach track.
+fn linearized(
+    vehicle: HashMap<String, f64>,
+    dofs: usize,
+    wheel: &ProfileIn<'_>,
+    rail: &ProfileIn<'_>,
+    contact: &Bound<'_, PyDict>,
+    py: Python<'_>,
+) -> PyResult<(Vehicle, TrackLinearization)> {
+    let vehicle = Vehicle::new(&vehicle_params(vehicle)?, dof_set(dofs)?).map_err(to_py)?;
+    let wheel = import_profile(&wheel.0, &wheel.1, &wheel.2, wheel.3, &wheel.4)?;
+    let rail = import_profile(&rail.0, &rail.1, &rail.2, rail.3, &rail.4)?;
+    let contact_p = contact_params(contact)?;
+    let lin = py
+        .detach(|| {
+            let bridge = Bridge::new(BridgeParams {
+                spans: 1,
+                ..BridgeParams::default()
+            })?;
+            let contact = WheelsetContact::new(&wheel, &rail, &contact_p)?;
+            let params = SystemParams {
+                x_start: -100.0,
+                ..SystemParams::default()
+            };
+            linearize_on_track(
+                &vehicle,
+                &bridge,
+                &contact,
+                params,
+                &StaticOptions::default(),
+            )
+        })
+        .map_err(to_py)?;
+    Ok((vehicle, lin))
+}
+
+/// The damped modes of the car on rigid track at `speed` (m/s).
+#[pyfunction]
+#[pyo3(signature = (vehicle, dofs, wheel, rail, contact, speed))]
+pub fn modes_on_track<'py>(
+    py: Python<'py>,
+    vehicle: HashMap<String, f64>,
+    dofs: usize,
+    wheel: ProfileIn<'py>,
+    rail: ProfileIn<'py>,
+    contact: &Bound<'py, PyDict>,
+    speed: f64,
+) -> PyResult<TrackModes<'py>> {
+    let (vehicle, lin) = linearized(vehicle, dofs, &wheel, &rail, contact, py)?;
+    let modes = py.detach(|| lin.modes(&vehicle, speed)).map_err(to_py)?;
+    let m = modes.len();
+    let energy: Vec<f64> = modes.iter().flat_map(|x| x.energy.groups()).collect();
+    let energy = numpy::ndarray::Array2::from_shape_vec((m, 3), energy)
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+    let col = |f: fn(&railcore::system::modes::TrackMode) -> f64| {
+        modes.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
+    };
+    Ok((
+        col(|x| x.frequency),
+        col(|x| x.natural_frequency),
+        col(|x| x.damping_ratio),
+        modes.iter().map(|x| x.name.clone()).collect(),
+        energy.into_pyarray(py),
+    ))
+}
+
+/// The linear critical speed in `(v_min, v_max)` (m/s) with the name and damped frequency
+/// (Hz) of the mode that loses its damping, or `None`.
+#[pyfunction]
+#[pyo3(signature = (vehicle, dofs, wheel, rail, contact, v_min, v_max, step, tol))]
+#[allow(clippy::too_many_arguments)]
+pub fn linear_critical_speed_on_track<'py>(
+    py: Python<'py>,
+    vehicle: HashMap<String, f64>,
+    dofs: usize,
+    wheel: ProfileIn<'py>,
+    rail: ProfileIn<'py>,
+    contact: &Bound<'py, PyDict>,
+    v_min: f64,
+    v_max: f64,
+    step: f64,
+    tol: f64,
+) -> PyResult<Option<(f64, String, f64)>> {
+    let (vehicle, lin) = linearized(vehicle, dofs, &wheel, &rail, contact, py)?;
+    let found = py
+        .detach(|| linear_critical_speed(&lin, &vehicle, (v_min, v_max), step, tol))
+        .map_err(to_py)?;
+    Ok(found.map(|c| (c.speed, c.mode.name, c.mode.frequency)))
+}
