@@ -1,5 +1,6 @@
 """The wind model: spectra and coherence relative to the running vehicle, spanwise correlation
-functions (SCFs), buffeting-force spectra of the car and FFT synthesis of load time histories.
+functions (SCFs), buffeting-force spectra of the car, FFT synthesis of load time histories, and
+the loads on a train of several partially coherent cars.
 
 SI units; frequencies ``n`` in Hz; one-sided spectra. ``component`` is ``"u"`` (along-wind,
 lateral to the car) or ``"w"`` (vertical).
@@ -41,6 +42,12 @@ from railwind.wind.synthesis import (
     synthesize_field,
     synthesize_points,
 )
+from railwind.wind.train_loads import (
+    car_centres,
+    train_coherence,
+    train_load_processes,
+    train_wind_loads,
+)
 
 __all__ = [
     "CarAerodynamics",
@@ -49,6 +56,7 @@ __all__ = [
     "SynthesisGrid",
     "Terrain",
     "buffeting_gains",
+    "car_centres",
     "car_force_spectra",
     "car_load_processes",
     "car_point_processes",
@@ -79,4 +87,7 @@ __all__ = [
     "synthesize_field",
     "synthesize_points",
     "terrain_parameters",
+    "train_coherence",
+    "train_load_processes",
+    "train_wind_loads",
 ]

@@ -1,0 +1,168 @@
+"""Wind-load time histories on a train of ``n`` identical cars (physics §7.5, §8.3): each car
+gets the mean loads and buffeting of the single-car model, and the buffeting of different cars
+is partially coherent.
+
+The span-averaged turbulence ũ (and w̃) of the cars is one multi-point field over the car
+centres ``x_k = −k·spacing`` (car 0 leads): the auto-spectrum of every car is the single-car
+target ``S_uM J_u²`` (``S_uM`` without SCF, taken from
+:func:`railwind.wind.synthesis.car_load_processes`), and the coherence between cars ``i`` and
+``j`` is the running-vehicle coherence ``Coh_uM(n, Δ_ij)`` of
+:func:`railwind.wind.coherence.running_coherence` at the distance between their centres, so
+``S_ij = sqrt(S_i S_j)·Coh``. The field is synthesized by
+:func:`railwind.wind.synthesis.synthesize_points` (dense factor per coarse frequency). Its
+factor is ``diag(√S)·L`` with ``L Lᵀ = Coh``: the SCF changes only ``S``, so the runs with and
+without SCF share their random phases, as the single-car loads do.
+
+One car (``cars = 1``) is the single-car path, :func:`railwind.wind.car_loads.car_wind_loads`,
+bit for bit. A one-point field cannot reproduce it: the field draws its phases from the
+point-indexed stream domain of the core (``WIND_FIELD``), the single-car processes from the
+streams ``2k``, ``2k + 1`` of the seed, so the two are different realizations of the same
+spectrum. For the same reason car 0 of a train of two or more is not the single car's record.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from railwind._checks import choice, positive
+from railwind.errors import ConfigError
+from railwind.wind.car_loads import car_wind_loads
+from railwind.wind.coherence import running_coherence
+from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, static_loads
+from railwind.wind.spectra import DEFAULT_DECAY
+from railwind.wind.synthesis import (
+    SynthesisGrid,
+    car_load_processes,
+    derive_seed,
+    synthesize_points,
+)
+
+#: Most cars in a train; the dense factor per frequency is cheap far beyond this.
+MAX_CARS = 8
+
+
+def car_centres(cars: int, spacing: float) -> NDArray[np.float64]:
+    """Positions (m, + forward) of the centres of ``cars`` cars ``spacing`` (m) apart, car 0
+    leading at 0."""
+    if int(cars) != cars or not 1 <= cars <= MAX_CARS:
+        raise ConfigError(f"cars must be an integer in [1, {MAX_CARS}], got {cars!r}")
+    return -positive("spacing", spacing) * np.arange(int(cars), dtype=np.float64)
+
+
+def train_coherence(
+    component: str, n: NDArray[np.float64], x: NDArray[np.float64], **flow
+) -> NDArray[np.float64]:
+    """``Coh_M(n, |x_i − x_j|)`` between the cars at ``x`` (m), shape ``(len(n), P, P)``; the
+    diagonal is exactly 1 (the field requires it; ``Coh_wM`` tends to it only as Δ → 0)."""
+    gaps = np.abs(x[:, None] - x[None, :])
+    coh = running_coherence(component, n[:, None, None], gaps[None], **flow)
+    coh[:, np.arange(x.size), np.arange(x.size)] = 1.0
+    return coh
+
+
+def train_load_processes(
+    *,
+    cars: int,
+    spacing: float,
+    U: float,
+    V: float,
+    z: float,
+    dt_w: float,
+    duration: float,
+    seed: int,
+    scf: bool = True,
+    L: float = 25.0,
+    form: str = "exact",
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    coherence_frequencies: int = 40,
+) -> dict:
+    """The span-averaged turbulence ũ, w̃ (m/s) on each car, shape ``(cars, n_steps)``, sampled
+    at ``dt_w`` (s); also ``time`` (s), ``x`` (car centres, m), the per-car targets ``n`` (Hz),
+    ``psd_u``, ``psd_w`` (m²/s³, as in :func:`car_load_processes`) and, for two cars or more,
+    ``report``: the synthesis report of each component (clipped eigenvalues, if any).
+
+    The inter-car coherence is tabulated at ``coherence_frequencies`` log-spaced frequencies
+    and interpolated in between; ``form`` is the running-vehicle coherence used both in the
+    SCFs and between the cars.
+    """
+    x = car_centres(cars, spacing)
+    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
+    # The single-car processes give the per-car targets, and are the answer for one car.
+    single = car_load_processes(
+        **flow, dt_w=dt_w, duration=duration, seed=seed, scf=scf, L=L, form=form
+    )
+    out = {"time": single["time"], "x": x, "n": single["n"]}
+    out |= {k: single[k] for k in ("psd_u", "psd_w")}
+    if x.size == 1:
+        return out | {"u": single["u"][None, :], "w": single["w"][None, :]}
+    grid = SynthesisGrid.of(dt_w, duration)
+    coh_n = np.geomspace(single["n"][0], single["n"][-1], int(coherence_frequencies))
+    out["report"] = {}
+    for comp in ("u", "w"):
+        coh = train_coherence(comp, coh_n, x, L=L, form=form, **flow)
+        out[comp], out["report"][comp] = synthesize_points(
+            single["n"],
+            single[f"psd_{comp}"],
+            coherence_n=coh_n,
+            coherence=coh,
+            dt=grid.dt,
+            duration=grid.n_steps * grid.dt,
+            seed=derive_seed(seed, "train", comp),
+            report=True,
+        )
+    return out
+
+
+def train_wind_loads(
+    *,
+    cars: int,
+    spacing: float,
+    U: float,
+    V: float,
+    z: float,
+    dt_w: float,
+    duration: float,
+    seed: int,
+    scf: bool = True,
+    car: CarAerodynamics | None = None,
+    axes: str = "wind",
+    form: str = "exact",
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    reference_height: float = 0.0,
+    cg_height: float = 0.0,
+) -> dict:
+    """Side force (N, + leeward), lift (N, + up) and rolling moment about the car-body CG
+    (N·m, + overturning to leeward) on each car of the train, shape ``(cars, n_steps)``,
+    sampled every ``dt_w`` (s); also ``time``, ``x`` (car centres, m) and the processes ``u``,
+    ``w`` (m/s, same shape).
+
+    Arguments as :func:`railwind.wind.car_loads.car_wind_loads`, plus ``cars`` and ``spacing``
+    (m between neighbouring car centres). ``cars = 1`` returns that function's loads exactly.
+    """
+    choice("axes", axes, AXES)
+    car = CarAerodynamics() if car is None else car
+    common = dict(U=U, V=V, z=z, dt_w=dt_w, duration=duration, seed=seed, scf=scf)
+    common |= dict(form=form, terrain=terrain, C=C)
+    x = car_centres(cars, spacing)
+    if x.size == 1:
+        one = car_wind_loads(
+            **common, car=car, axes=axes, reference_height=reference_height, cg_height=cg_height
+        )
+        return {"time": one["time"], "x": x} | {
+            k: one[k][None, :] for k in ("side", "lift", "roll", "u", "w")
+        }
+    arm = float(cg_height) - float(reference_height)
+    if not np.isfinite(arm):
+        raise ConfigError(f"cg_height − reference_height must be finite, got {arm!r}")
+    processes = train_load_processes(cars=cars, spacing=spacing, L=car.length, **common)
+    u, w = processes["u"], processes["w"]
+    # the quasi-steady combination of car_wind_loads, car by car (physics §7.1, §7.4)
+    mean = static_loads(car, U)
+    out = {"time": processes["time"], "x": x, "u": u, "w": w}
+    for name, (g_u, g_w) in buffeting_gains(car, U, axes).items():
+        out[name] = mean[name] + g_u * u + g_w * w
+    out["roll"] = out["roll"] - out["side"] * arm
+    return out
