@@ -17,7 +17,14 @@ def test_default_is_the_papers_base_case():
 
 
 def test_toml_round_trip_keeps_every_value(tmp_path):
-    s = Scenario.default().with_values({"wind.U": 30.0, "track.profiles": "lma_60n"})
+    s = Scenario.default().with_values(
+        {
+            "wind.U": 30.0,
+            "track.profiles": "lma_60n",
+            "vehicle.cars": 3,
+            "vehicle.car_spacing": 26.0,
+        }
+    )
     path = tmp_path / "case.toml"
     path.write_text(s.to_toml())
     assert Scenario.from_toml(path) == s
@@ -47,6 +54,14 @@ def test_assignments_parse_as_toml_values():
         ("[wind]\nload_points = 0\n", "wind.load_points = 0"),
         ("[wind]\nload_points = 2.5\n", "wind.load_points = 2.5"),
         ("[wind]\ncar_load_model = 'strips'\n", "wind.car_load_model = 'strips'"),
+        ("[vehicle]\ncars = 9\n", "vehicle.cars = 9"),
+        ("[vehicle]\ncars = 0\n", "vehicle.cars = 0"),
+        ("[vehicle]\ncar_spacing = 0.0\n", "vehicle.car_spacing = 0.0"),
+        ("[vehicle]\ncars = 2\ncar_spacing = 20.0\n", "the cars would overlap"),
+        (
+            "[vehicle]\ncars = 2\n[wind]\ncar_load_model = 'points'\n",
+            "vehicle.cars = 2 needs wind.car_load_model = 'scf'",
+        ),
     ],
 )
 def test_bad_files_name_the_field(tmp_path, text, needle):
@@ -54,6 +69,24 @@ def test_bad_files_name_the_field(tmp_path, text, needle):
     path.write_text(text)
     with pytest.raises(ConfigError, match=re.escape(needle)):
         Scenario.from_toml(path)
+
+
+def test_a_check_across_sections_names_its_keys_without_dumping_the_scenario():
+    with pytest.raises(ConfigError) as error:
+        Scenario.default().with_values({"vehicle.cars": 2, "vehicle.car_spacing": 20.0})
+    assert str(error.value) == (
+        "--set: vehicle.car_spacing = 20.0 m is shorter than the car, "
+        "wind.car.length = 25.0 m: the cars would overlap"
+    )
+
+
+def test_a_train_is_set_from_the_command_line_syntax():
+    s = Scenario.default().with_values(dict([sc.parse_assignment("vehicle.cars=3")]))
+    assert s.vehicle.cars == 3 and isinstance(s.vehicle.cars, int)
+    # one car and 25 m by default: the CRH3/Velaro intermediate car, 24.775 m, rounded
+    assert (Scenario.default().vehicle.cars, Scenario.default().vehicle.car_spacing) == (1, 25.0)
+    with pytest.raises(ConfigError, match=re.escape("vehicle.cars = 2.5")):
+        Scenario.default().with_values(dict([sc.parse_assignment("vehicle.cars=2.5")]))
 
 
 def test_unknown_override_and_missing_file_are_errors(tmp_path):

@@ -198,3 +198,41 @@ def test_a_wrong_number_of_car_load_arrays_is_rejected(monkeypatch):
     s = railwind.Scenario.default().with_values({**SHORT, "wind.bridge_loads": False})
     with pytest.raises(railwind.ConfigError, match=r"car_loads: expected 3 arrays .* got 4"):
         railwind.simulate(s)
+
+
+# -- trains of several cars (vehicle.cars, physics §7.5) ----------------------------------------
+
+
+def test_a_train_gets_one_row_of_loads_per_car():
+    flat = VehicleParams.crh3().flat()
+    s = railwind.Scenario.default().with_values({"vehicle.cars": 3})
+    side, lift, roll = car_body_loads(s, flat, 60.0)
+    steps = round(60.0 / s.wind.dt_w)
+    for loads in (side, lift, roll):
+        assert loads.shape == (3, steps) and loads.flags.c_contiguous
+    train = w.train_wind_loads(
+        cars=3,
+        spacing=25.0,
+        U=25.0,
+        V=60.0,
+        z=20.0,
+        dt_w=0.05,
+        duration=60.0,
+        seed=0,
+        cg_height=flat["carbody.cg_height"],
+    )
+    np.testing.assert_array_equal(side, train["side"])
+    np.testing.assert_array_equal(roll, -train["roll"])  # overturning to leeward is −M_x
+    # partially coherent cars: alike, not equal
+    assert 0.3 < np.corrcoef(side[0], side[1])[0, 1] < 0.99
+    # one car keeps the single-car arrays, 1-D
+    one = car_body_loads(railwind.Scenario.default(), flat, 60.0)
+    assert one[0].shape == (steps,)
+
+
+def test_cars_closer_than_the_car_body_are_rejected_before_the_run():
+    s = railwind.Scenario.default().with_values(
+        {**SHORT, "vehicle.cars": 2, "wind.car.length": 20.0, "vehicle.car_spacing": 22.0}
+    )
+    with pytest.raises(railwind.ConfigError, match=r"vehicle.car_spacing = 22.0 m .* 24.775"):
+        railwind.simulate(s)

@@ -144,7 +144,7 @@ class SolverSection(Section):
 
 
 class VehicleSection(Section):
-    """The car (physics §11)."""
+    """The car (physics §11), or a train of identical cars (§7.5)."""
 
     params: str = Field(
         "crh3",
@@ -152,6 +152,19 @@ class VehicleSection(Section):
         "published set) or a TOML file of railwind.vehicle.VehicleParams",
     )
     dofs: Literal[35, 42] = Field(35, description="5 DOF per body, or 6 with longitudinal")
+    cars: int = Field(
+        1,
+        ge=1,
+        le=8,
+        description="identical cars in the train, car 0 leading; each gets its own wind loads, "
+        "partially coherent between cars (§7.5) [paper: one car]",
+    )
+    car_spacing: float = Field(
+        25.0,
+        gt=0,
+        description="distance between neighbouring car centres, m [default, assumed: CRH3/Velaro "
+        "intermediate car length 24.775 m, §11]; at least the car-body length",
+    )
 
 
 class BridgeSection(Section):
@@ -213,6 +226,21 @@ class Scenario(Section):
             raise ValueError(
                 f"wind.dt_w = {self.wind.dt_w} s must be an integer multiple of "
                 f"solver.dt = {self.solver.dt} s"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _train_fits(self) -> Scenario:
+        v = self.vehicle
+        if v.cars > 1 and v.car_spacing < self.wind.car.length:
+            raise ValueError(
+                f"vehicle.car_spacing = {v.car_spacing} m is shorter than the car, "
+                f"wind.car.length = {self.wind.car.length} m: the cars would overlap"
+            )
+        if v.cars > 1 and self.wind.car_load_model != "scf":
+            raise ValueError(
+                f"vehicle.cars = {v.cars} needs wind.car_load_model = 'scf' (the point-load "
+                f"model drives one car), got {self.wind.car_load_model!r}"
             )
         return self
 
@@ -288,6 +316,9 @@ def _describe(error: ValidationError, source: str) -> str:
         path = ".".join(str(p) for p in item["loc"]) or "(root)"
         if item["type"] == "extra_forbidden":
             lines.append(f"{source}: unknown key {path!r}")
+        elif not item["loc"]:
+            # a check across sections names its keys itself; the input is the whole scenario
+            lines.append(f"{source}: {item['msg'].removeprefix('Value error, ')}")
         else:
             lines.append(f"{source}: {path} = {item.get('input')!r}: {item['msg']}")
     return "; ".join(lines)

@@ -1,11 +1,24 @@
 """One run of the wind–vehicle–bridge system from a :class:`~railwind.scenario.Scenario`: the
-car starts on the approach track, crosses the bridge and leaves it; the result holds every
-channel, the summary indices over the window in which the car is on the bridge, and writes
-``summary.json``, ``timeseries.h5``, ``scenario.toml`` and figures.
+car (or the train of ``vehicle.cars`` cars) starts on the approach track, crosses the bridge and
+leaves it; the result holds every channel, the summary indices over the window in which each
+car is on the bridge, and writes ``summary.json``, ``timeseries.h5``, ``scenario.toml`` and
+figures.
 
 Builds the parts in Python (vehicle parameters, bridge, profiles, irregularities, wind loads of
 :mod:`railwind.wind`), runs the coupled system of railcore (``railcore::system``) in one native
 call, and computes the indices with :mod:`railwind.indices`.
+
+Trains. Car 0 leads, its centre starts ``track.approach_before + L/2`` before the bridge; car
+``k`` follows ``k·vehicle.car_spacing`` behind, and the run lasts until the last car has left
+the bridge by ``track.approach_after``. The channels of car 0 keep their names, those of car
+``k ≥ 1`` carry the prefix ``car{k}_`` (``car1_carbody_lateral_acc``). Each car's indices are
+taken over its own window on the bridge. Summary layout:
+
+* ``vehicle.*``: the leading car (car 0), the same keys as for a single car;
+* ``train`` (only with two cars or more): ``cars``, ``car_spacing`` (m), ``car1`` …
+  ``car{n−1}`` with the keys of ``vehicle`` for each following car, ``max`` with the train-wide
+  maximum of every ``*_max`` index of the cars (``max.derailment_coefficient_max`` …) and
+  ``worst_car`` with the car (0-based) at which each of these maxima occurs.
 
 >>> import railwind
 >>> s = railwind.Scenario.default().with_values({"bridge.spans": 1, "run.speed": 80.0})
@@ -35,6 +48,7 @@ from railwind.vehicle import VehicleParams
 from railwind.wind.car_loads import car_wind_loads
 from railwind.wind.car_points import car_point_wind_loads, point_resultant
 from railwind.wind.deck_loads import deck_wind_loads
+from railwind.wind.train_loads import train_wind_loads
 
 PROFILE_PAIRS = {"s1002_uic60": ("s1002", "uic60"), "lma_60n": ("lma", "rail_60n")}
 
@@ -92,9 +106,10 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
     spec = bridge.resolved()
     length = spec["spans"] * spec["span_length"]
     car_length = flat["carbody.length"]
+    tail = _train_tail(s, car_length)
     speed = s.run.speed
     x_start = -(s.track.approach_before + car_length / 2)
-    x_end = length + s.track.approach_after + car_length / 2
+    x_end = length + s.track.approach_after + car_length / 2 + tail
     duration = (x_end - x_start) / speed
     n_steps = round(duration / s.solver.dt)
     record_every = max(1, round(1.0 / (s.output.sample_rate * s.solver.dt)))
@@ -103,7 +118,7 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
         raise ConfigError(f"output.report_span = {report_span} but the bridge has {spec['spans']}")
     wheel, rail = (getattr(Profile, name)() for name in PROFILE_PAIRS[s.track.profiles])
     kwargs: dict[str, Any] = {}
-    irr = _irregularity(s, x_start - car_length, x_end + car_length)
+    irr = _irregularity(s, x_start - tail - car_length, x_end + car_length)
     if irr is not None:
         kwargs["irregularity"] = [
             irr.x,
@@ -136,6 +151,8 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
             "x_start": x_start,
             "derailment_lift": s.solver.derailment_lift,
             "report_span": report_span,
+            "cars": s.vehicle.cars,
+            "car_spacing": s.vehicle.car_spacing,
         },
         {
             "dt": s.solver.dt,
@@ -155,72 +172,46 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
     return Result(s, raw["channels"], raw["units"], summary, window, info=raw)
 
 
+def _train_tail(s: Scenario, car_length: float) -> float:
+    """Distance (m) from the leading car's centre back to the last car's; the cars must not
+    overlap (the scenario checks the aerodynamic length, this the car body's)."""
+    v = s.vehicle
+    if v.cars > 1 and v.car_spacing < car_length:
+        raise ConfigError(
+            f"vehicle.car_spacing = {v.car_spacing} m is shorter than the car body, "
+            f"carbody.length = {car_length} m of vehicle.params = {v.params!r}"
+        )
+    return (v.cars - 1) * v.car_spacing
+
+
 def summarize(
     raw: dict, window: tuple[float, float], s: Scenario, *, wall: float, simulated: float
 ) -> dict:
-    """The summary of a run (SI units): RMS and maxima of every index over ``window``."""
+    """The summary of a run (SI units): RMS and maxima of every index over ``window`` (the
+    leading car's; each following car's is later by its distance behind over the speed),
+    laid out as the module docstring describes."""
     ch = raw["channels"]
     t = ch["time"]
-    on = (t >= window[0]) & (t <= window[1])
-    if on.sum() < 2:
-        on = np.ones_like(t, dtype=bool)  # a run stopped before the bridge: the whole record
-    fs = 1.0 / (t[1] - t[0]) if t.size > 1 else 1.0
-
-    def stats(x):
-        x = x[on]
-        std = indices.rms(x, remove_mean=True)
-        return {"rms": indices.rms(x), "max": indices.peak(x), "std": std}
-
-    def worst(names, fn=lambda x: x):
-        per = [stats(fn(name)) for name in names]
-        return {k: max(p[k] for p in per) for k in ("rms", "max", "std")}
-
-    wheels = [(w, side) for w in range(4) for side in ("left", "right")]
-    q_over_p = {
-        f"w{w}_{side}": indices.derailment_coefficient(ch[f"Q_w{w}_{side}"], ch[f"P_w{w}_{side}"])
-        for w, side in wheels
-    }
-    reduction = {
-        f"w{w}": indices.wheel_load_reduction(ch[f"P_w{w}_left"], ch[f"P_w{w}_right"])
-        for w in range(4)
-    }
-    vehicle: dict[str, float] = {}
-    groups = {
-        "carbody_lateral_acc": stats(ch["carbody_lateral_acc"]),
-        "carbody_vertical_acc": stats(ch["carbody_vertical_acc"]),
-        "derailment_coefficient": worst(list(q_over_p), lambda k: q_over_p[k]),
-        "wheel_load_reduction": worst(list(reduction), lambda k: reduction[k]),
-        "wheel_rail_vertical_force": worst([f"P_w{w}_{s_}" for w, s_ in wheels], lambda k: ch[k]),
-        "wheel_rail_lateral_force": worst([f"Q_w{w}_{s_}" for w, s_ in wheels], lambda k: ch[k]),
-        "wheelset_lateral_force": worst(
-            [f"wheelset_lateral_force_w{w}" for w in range(4)], lambda k: ch[k]
-        ),
-    }
-    for name, st in groups.items():
-        vehicle[f"{name}_rms"], vehicle[f"{name}_max"] = st["rms"], st["max"]
-        if "force" in name:
-            vehicle[f"{name}_std"] = st["std"]
-    for direction in ("lateral", "vertical"):
-        # the Sperling sum starts at 0.5 Hz: a window shorter than 2 s has no such line
-        acc = ch[f"carbody_{direction}_acc"][on]
-        duration = acc.size / fs
-        vehicle[f"sperling_{direction}"] = (
-            indices.sperling(
-                acc, fs=fs, direction=direction, segment=min(s.output.sperling_segment, duration)
-            )
-            if duration >= 2.0
-            else float("nan")
-        )
+    lag = s.vehicle.car_spacing / s.run.speed
+    cars = [
+        car_indices(ch, _prefix(k), (window[0] + k * lag, window[1] + k * lag), s)
+        for k in range(s.vehicle.cars)
+    ]
+    # the bridge carries some car from the leading car's entry to the last car's exit
+    train_window = (window[0], window[1] + (len(cars) - 1) * lag)
+    on = _on(t, train_window)
     bridge = {}
     for axis in ("vertical", "lateral"):
-        st = stats(ch[f"midspan_{axis}_acc"])
+        st = _stats(ch[f"midspan_{axis}_acc"], on)
         bridge[f"midspan_{axis}_acc_rms"], bridge[f"midspan_{axis}_acc_max"] = st["rms"], st["max"]
-        bridge[f"midspan_{axis}_disp_max"] = stats(ch[f"midspan_{axis}_disp"])["max"]
+        bridge[f"midspan_{axis}_disp_max"] = _stats(ch[f"midspan_{axis}_disp"], on)["max"]
+    train = {} if len(cars) == 1 else {"train": _train_summary(cars, s, train_window)}
     return _finite_or_none(
         {
             "status": raw["status"],
             "detail": raw["detail"],
-            "vehicle": vehicle,
+            "vehicle": cars[0],
+            **train,
             "bridge": bridge,
             "equilibrium": {"residual_acceleration": raw["residual_acceleration"]},
             "timing": {
@@ -234,6 +225,93 @@ def summarize(
             "seed": s.run.seed,
         }
     )
+
+
+def _prefix(car: int) -> str:
+    """Channel-name prefix of car ``car``: none for the leading car, ``car{k}_`` behind it."""
+    return f"car{car}_" if car else ""
+
+
+def _on(t: NDArray[np.float64], window: tuple[float, float]) -> NDArray[np.bool_]:
+    on = (t >= window[0]) & (t <= window[1])
+    if on.sum() < 2:
+        on = np.ones_like(t, dtype=bool)  # a run stopped before the bridge: the whole record
+    return on
+
+
+def _stats(x: NDArray[np.float64], on: NDArray[np.bool_]) -> dict[str, float]:
+    x = x[on]
+    return {
+        "rms": indices.rms(x),
+        "max": indices.peak(x),
+        "std": indices.rms(x, remove_mean=True),
+    }
+
+
+def car_indices(
+    ch: dict[str, NDArray[np.float64]], prefix: str, window: tuple[float, float], s: Scenario
+) -> dict[str, float]:
+    """RMS, maxima (and for forces standard deviations) of the indices of the car whose
+    channels carry ``prefix``, over ``window`` (s), and its Sperling indices; SI units."""
+    t = ch["time"]
+    on = _on(t, window)
+    fs = 1.0 / (t[1] - t[0]) if t.size > 1 else 1.0
+
+    def c(name):
+        return ch[prefix + name]
+
+    def worst(series):
+        per = [_stats(x, on) for x in series]
+        return {k: max(p[k] for p in per) for k in ("rms", "max", "std")}
+
+    wheels = [(w, side) for w in range(4) for side in ("left", "right")]
+    groups = {
+        "carbody_lateral_acc": _stats(c("carbody_lateral_acc"), on),
+        "carbody_vertical_acc": _stats(c("carbody_vertical_acc"), on),
+        "derailment_coefficient": worst(
+            indices.derailment_coefficient(c(f"Q_w{w}_{side}"), c(f"P_w{w}_{side}"))
+            for w, side in wheels
+        ),
+        "wheel_load_reduction": worst(
+            indices.wheel_load_reduction(c(f"P_w{w}_left"), c(f"P_w{w}_right")) for w in range(4)
+        ),
+        "wheel_rail_vertical_force": worst(c(f"P_w{w}_{side}") for w, side in wheels),
+        "wheel_rail_lateral_force": worst(c(f"Q_w{w}_{side}") for w, side in wheels),
+        "wheelset_lateral_force": worst(c(f"wheelset_lateral_force_w{w}") for w in range(4)),
+    }
+    out: dict[str, float] = {}
+    for name, st in groups.items():
+        out[f"{name}_rms"], out[f"{name}_max"] = st["rms"], st["max"]
+        if "force" in name:
+            out[f"{name}_std"] = st["std"]
+    for direction in ("lateral", "vertical"):
+        # the Sperling sum starts at 0.5 Hz: a window shorter than 2 s has no such line
+        acc = c(f"carbody_{direction}_acc")[on]
+        duration = acc.size / fs
+        out[f"sperling_{direction}"] = (
+            indices.sperling(
+                acc, fs=fs, direction=direction, segment=min(s.output.sperling_segment, duration)
+            )
+            if duration >= 2.0
+            else float("nan")
+        )
+    return out
+
+
+def _train_summary(
+    cars: list[dict[str, float]], s: Scenario, window: tuple[float, float]
+) -> dict[str, Any]:
+    """The ``train`` section: each following car's indices, and the train-wide maxima."""
+    peaks = [key for key in cars[0] if key.endswith("_max")]
+    worst_car = {key: int(np.argmax([car[key] for car in cars])) for key in peaks}
+    return {
+        "cars": len(cars),
+        "car_spacing": s.vehicle.car_spacing,
+        **{f"car{k}": car for k, car in enumerate(cars) if k},
+        "max": {key: cars[worst_car[key]][key] for key in peaks},
+        "worst_car": worst_car,
+        "window": {"start_s": window[0], "end_s": window[1]},
+    }
 
 
 def _finite_or_none(node):
@@ -276,7 +354,9 @@ def car_body_loads(
     """The wind loads on the car body about its CG in track axes (x forward, y left = leeward,
     z up), one sample every ``wind.dt_w`` (s) over ``duration`` (s): ``[side (N), lift (N),
     roll (N·m)]`` with ``car_load_model = "scf"``, and ``[side, lift, roll, pitch, yaw]``
-    (moments in N·m, right-handed about y and z) with ``"points"``."""
+    (moments in N·m, right-handed about y and z) with ``"points"``. One car: each array has
+    shape ``(samples,)``; a train (``vehicle.cars ≥ 2``, SCF model only): ``(cars, samples)``,
+    car 0 leading, from :func:`railwind.wind.train_loads.train_wind_loads`."""
     w = s.wind
     common = dict(
         U=w.U,
@@ -291,6 +371,17 @@ def car_body_loads(
         C=w.decay,
     )
     # Track axes: wind along +y, so overturning to leeward is −M_x; a nose-up pitch is −M_y.
+    if s.vehicle.cars > 1:
+        train = train_wind_loads(
+            **common,
+            cars=s.vehicle.cars,
+            spacing=s.vehicle.car_spacing,
+            scf=w.scf,
+            form=w.scf_form,
+            reference_height=w.moment_reference_height,
+            cg_height=flat["carbody.cg_height"],
+        )
+        return [np.ascontiguousarray(x) for x in (train["side"], train["lift"], -train["roll"])]
     if w.car_load_model == "scf":
         car = car_wind_loads(
             **common,
