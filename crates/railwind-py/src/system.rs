@@ -5,7 +5,9 @@
 
 use std::collections::HashMap;
 
-use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{
+    IntoPyArray, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -71,6 +73,11 @@ fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
     p.floor_height = item(d, "floor_height", p.floor_height)?;
     p.irregularity_ramp = item(d, "irregularity_ramp", p.irregularity_ramp)?;
     p.wind_ramp = item(d, "wind_ramp", p.wind_ramp)?;
+    p.cars = item(d, "cars", p.cars)?;
+    p.car_spacing = item(d, "car_spacing", p.car_spacing)?;
+    p.coupler_stiffness = item(d, "coupler_stiffness", p.coupler_stiffness)?;
+    p.coupler_damping = item(d, "coupler_damping", p.coupler_damping)?;
+    p.coupler_height = item(d, "coupler_height", p.coupler_height)?;
     Ok(p)
 }
 
@@ -88,19 +95,19 @@ fn run_options(d: &Bound<'_, PyDict>) -> PyResult<RunOptions> {
     })
 }
 
-/// Car loads `(side, lift, roll[, pitch, yaw])` per sample and the deck loads (samples ×
-/// nodes each).
+/// Car loads `(side, lift, roll[, pitch, yaw])`, each per sample (one car) or cars ×
+/// samples (a train), and the deck loads (samples × nodes each).
 struct WindIn<'py> {
     dt_w: f64,
     hold: String,
-    car: Vec<PyReadonlyArray1<'py, f64>>,
+    car: Vec<PyReadonlyArrayDyn<'py, f64>>,
     deck: Option<[PyReadonlyArray2<'py, f64>; 3]>,
 }
 
-/// The car-body loads per sample from 3 arrays `(side, lift, roll)` (the single-point model:
-/// no pitch or yaw) or 5 `(side, lift, roll, pitch, yaw)` (distributed loads), all of one
-/// length.
-fn car_body_loads(arrays: &[PyReadonlyArray1<'_, f64>]) -> PyResult<Vec<CarBodyLoad>> {
+/// The car-body loads of each car per sample from 3 arrays `(side, lift, roll)` (the
+/// single-point model: no pitch or yaw) or 5 `(side, lift, roll, pitch, yaw)` (distributed
+/// loads), all of one shape: `(samples,)` for one car or `(cars, samples)` for a train.
+fn car_body_loads(arrays: &[PyReadonlyArrayDyn<'_, f64>]) -> PyResult<Vec<Vec<CarBodyLoad>>> {
     if arrays.len() != 3 && arrays.len() != 5 {
         return Err(PyValueError::new_err(format!(
             "car_loads: expected 3 arrays (side, lift, roll) or 5 (side, lift, roll, pitch, \
@@ -108,25 +115,39 @@ fn car_body_loads(arrays: &[PyReadonlyArray1<'_, f64>]) -> PyResult<Vec<CarBodyL
             arrays.len()
         )));
     }
+    let shape = arrays[0].shape().to_vec();
+    if shape.is_empty() || shape.len() > 2 {
+        return Err(PyValueError::new_err(format!(
+            "car_loads: arrays must be (samples,) or (cars, samples), got shape {shape:?}"
+        )));
+    }
+    if let Some(bad) = arrays.iter().position(|a| a.shape() != shape.as_slice()) {
+        return Err(PyValueError::new_err(format!(
+            "car_loads: array {bad} has shape {:?}, array 0 has {shape:?}",
+            arrays[bad].shape()
+        )));
+    }
     let cols = arrays
         .iter()
         .map(|a| a.as_slice())
         .collect::<Result<Vec<_>, _>>()?;
-    let n = cols[0].len();
-    if let Some(bad) = cols.iter().position(|c| c.len() != n) {
-        return Err(PyValueError::new_err(format!(
-            "car_loads: array {bad} has {} samples, array 0 has {n}",
-            cols[bad].len()
-        )));
-    }
-    let at = |k: usize, j: usize| cols.get(k).map_or(0.0, |c| c[j]);
-    Ok((0..n)
-        .map(|j| CarBodyLoad {
-            side: at(0, j),
-            lift: at(1, j),
-            roll: at(2, j),
-            pitch: at(3, j),
-            yaw: at(4, j),
+    let (cars, n) = if shape.len() == 1 {
+        (1, shape[0])
+    } else {
+        (shape[0], shape[1])
+    };
+    let at = |k: usize, i: usize| cols.get(k).map_or(0.0, |c| c[i]);
+    Ok((0..cars)
+        .map(|car| {
+            (car * n..(car + 1) * n)
+                .map(|i| CarBodyLoad {
+                    side: at(0, i),
+                    lift: at(1, i),
+                    roll: at(2, i),
+                    pitch: at(3, i),
+                    yaw: at(4, i),
+                })
+                .collect()
         })
         .collect())
 }
@@ -138,15 +159,12 @@ fn wind_loads(w: &WindIn<'_>, bridge: &Bridge) -> PyResult<WindLoads> {
         &[("zero_order", Hold::ZeroOrder), ("linear", Hold::Linear)],
     )?;
     let car = car_body_loads(&w.car)?;
+    let samples = car.first().map_or(0, Vec::len);
     let deck = match &w.deck {
-        Some([d, l, m]) => deck_modal_forces(
-            bridge,
-            d.as_slice()?,
-            l.as_slice()?,
-            m.as_slice()?,
-            car.len(),
-        )
-        .map_err(to_py)?,
+        Some([d, l, m]) => {
+            deck_modal_forces(bridge, d.as_slice()?, l.as_slice()?, m.as_slice()?, samples)
+                .map_err(to_py)?
+        }
         None => Vec::new(),
     };
     Ok(WindLoads {
@@ -173,6 +191,7 @@ fn result_dict<'py>(py: Python<'py>, run: RunResult) -> PyResult<Bound<'py, PyDi
     out.set_item("static_iterations", run.static_iterations)?;
     out.set_item("steps", run.steps)?;
     out.set_item("newton_iterations", run.newton_iterations)?;
+    out.set_item("factorizations", run.factorizations)?;
     let channels = PyDict::new(py);
     let units = PyDict::new(py);
     let c = run.channels;
@@ -205,7 +224,7 @@ pub fn simulate_coupled<'py>(
     irregularity: Option<[PyReadonlyArray1<'py, f64>; 5]>,
     wind_dt: Option<f64>,
     wind_hold: &str,
-    car_loads: Option<Vec<PyReadonlyArray1<'py, f64>>>,
+    car_loads: Option<Vec<PyReadonlyArrayDyn<'py, f64>>>,
     deck_loads: Option<[PyReadonlyArray2<'py, f64>; 3]>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let vehicle = Vehicle::new(&vehicle_params(vehicle)?, dof_set(dofs)?).map_err(to_py)?;

@@ -54,6 +54,12 @@ impl SparseRow {
             .sum()
     }
 
+    /// Appends `scale ·` the entries of `other`, its indices moved by `offset`.
+    pub fn extend_shifted(&mut self, other: &SparseRow, scale: f64, offset: usize) {
+        self.index.extend(other.index.iter().map(|i| i + offset));
+        self.value.extend(other.value.iter().map(|w| scale * w));
+    }
+
     /// `y += s · rowᵀ`.
     pub fn add_scaled_to(&self, s: f64, y: &mut [f64]) {
         for (&i, &w) in self.index.iter().zip(&self.value) {
@@ -105,6 +111,19 @@ impl Tangent {
         self.k.extend_from_slice(k);
         self.c.extend_from_slice(c);
         self.sizes.push(r);
+    }
+
+    /// Appends every block of `other`, its rows' indices moved by `offset` (the tangent of
+    /// a sub-model whose DOFs start at `offset`).
+    pub fn append_shifted(&mut self, other: &Tangent, offset: usize) {
+        for row in &other.rows {
+            let mut moved = SparseRow::default();
+            moved.extend_shifted(row, 1.0, offset);
+            self.rows.push(moved);
+        }
+        self.k.extend_from_slice(&other.k);
+        self.c.extend_from_slice(&other.c);
+        self.sizes.extend_from_slice(&other.sizes);
     }
 
     /// The rank bound `r` (number of rows of `B`).

@@ -1,7 +1,8 @@
-//! The coupled system the solver advances ([`CoupledSystem`]): the car's linear matrices
-//! and the bridge's modal block, plus the nonlinear forces — suspension nonlinearities,
-//! wheel–rail contact of the four wheelsets against rails that follow the deck and the
-//! irregularities, and the held wind loads. The contact tangent is a forward difference in
+//! The coupled system the solver advances ([`CoupledSystem`]): the linear matrices of a
+//! train of identical cars (one car by default; neighbours joined at the car-body ends by
+//! lateral and vertical coupler spring–dampers) and the bridge's modal block, plus the
+//! nonlinear forces — suspension nonlinearities, wheel–rail contact of every wheelset
+//! against rails that follow the deck and the irregularities, and the held wind loads. The contact tangent is a forward difference in
 //! each wheelset's 11 contact coordinates, computed only when the solver asks for a fresh
 //! Newton matrix (it reuses its factorization for several steps).
 
@@ -10,6 +11,7 @@ use crate::contact::{RailPair, RailState, WheelsetContact, WheelsetForces, Wheel
 use crate::error::{Error, Result, all_finite, positive};
 use crate::solver::model::{Block, LinearSystem, Model, SparseRow, Tangent};
 use crate::track::{Irregularity, RailIrregularity};
+use crate::vehicle::elements::{Anchor, add_outer};
 use crate::vehicle::{Body, CarBodyLoad, Motion, Vehicle};
 
 use super::{SystemParams, WHEELSETS, WindLoads};
@@ -45,8 +47,12 @@ pub struct CoupledSystem<'a> {
     wind: Option<WindLoads>,
     pub(super) params: SystemParams,
     pub(super) linear: LinearSystem,
+    /// DOFs of one car; car `k` owns `k·nv..(k+1)·nv`.
     pub(super) nv: usize,
-    pub(super) wheelsets: [WheelsetDofs; WHEELSETS],
+    /// DOFs of the whole train: the bridge's modal coordinates start here.
+    pub(super) nt: usize,
+    /// Every wheelset of the train, car by car (global DOF indices).
+    pub(super) wheelsets: Vec<WheelsetDofs>,
     rows: [RailRows; 2],
     /// In the static step, springs on the DOFs that nothing holds at rest (wheelset spin,
     /// car-body x): exact, since no force depends on them there (their solution is 0).
@@ -55,6 +61,8 @@ pub struct CoupledSystem<'a> {
     pub(super) static_velocity: Vec<f64>,
     /// Rows of the reported span's mid-span displacement (fixed: computed once).
     pub(super) midspan: RailRows,
+    /// Scratch for one car's tangent blocks.
+    car_tangent: Tangent,
 }
 
 impl<'a> CoupledSystem<'a> {
@@ -69,6 +77,7 @@ impl<'a> CoupledSystem<'a> {
         params: SystemParams,
     ) -> Result<Self> {
         positive("speed", params.speed)?;
+        check_train(&params)?;
         positive("derailment_lift", params.derailment_lift)?;
         all_finite("x_start", &[params.x_start, params.floor_height])?;
         crate::error::non_negative("irregularity_ramp", params.irregularity_ramp)?;
@@ -81,17 +90,15 @@ impl<'a> CoupledSystem<'a> {
             });
         }
         if let Some(w) = &wind {
-            w.check(bridge.n_modes())?;
+            w.check(bridge.n_modes(), params.cars)?;
         }
         let nv = vehicle.n_dofs();
-        let vehicle_block = Block::dense(
-            nv,
-            vehicle.mass().to_vec(),
-            vehicle.damping().to_vec(),
-            vehicle.stiffness().to_vec(),
-        )?;
-        let linear = LinearSystem::from_blocks(vec![vehicle_block, bridge.modal_block()])?;
-        let wheelsets = std::array::from_fn(|i| wheelset_dofs(vehicle, i));
+        let nt = params.cars * nv;
+        let train = train_block(vehicle, &params)?;
+        let linear = LinearSystem::from_blocks(vec![train, bridge.modal_block()])?;
+        let wheelsets = (0..params.cars * WHEELSETS)
+            .map(|i| wheelset_dofs(vehicle, i % WHEELSETS, (i / WHEELSETS) * nv))
+            .collect();
         let mut midspan = RailRows::default();
         bridge.midspan_rows(params.report_span, &mut midspan)?;
         Ok(Self {
@@ -103,22 +110,37 @@ impl<'a> CoupledSystem<'a> {
             params,
             linear,
             nv,
+            nt,
             wheelsets,
             rows: Default::default(),
             static_mode: false,
             static_velocity: Vec::new(),
             midspan,
+            car_tangent: Tangent::new(),
         })
     }
 
-    /// Number of vehicle DOFs (the bridge's modal coordinates follow them).
+    /// Number of DOFs of the train (the bridge's modal coordinates follow them).
     pub fn vehicle_dofs(&self) -> usize {
+        self.nt
+    }
+
+    /// Number of DOFs of one car (car `k` owns `k·n..(k+1)·n`).
+    pub fn car_dofs(&self) -> usize {
         self.nv
     }
 
-    /// Position of wheelset `i` along the line at time `t`, m.
+    /// Number of cars of the train.
+    pub fn cars(&self) -> usize {
+        self.params.cars
+    }
+
+    /// Position along the line of the train's wheelset `i` (car `i / 4`, counted from the
+    /// front) at time `t`, m.
     pub fn wheelset_position(&self, i: usize, t: f64) -> f64 {
-        self.params.x_start + self.params.speed * t + self.vehicle.wheelset_offset(i)
+        let car = (i / WHEELSETS) as f64;
+        self.params.x_start + self.params.speed * t - car * self.params.car_spacing
+            + self.vehicle.wheelset_offset(i % WHEELSETS)
     }
 
     /// The wheelset's state relative to its nominal centred position (from `q`, `v`).
@@ -234,7 +256,7 @@ impl<'a> CoupledSystem<'a> {
         let d = self.wheelsets[i];
         let unit = |j: usize| SparseRow::new(vec![j], vec![1.0]);
         let bridge_row = |values: &[f64], offset: usize| {
-            let index = (0..values.len()).map(|j| self.nv + offset + j).collect();
+            let index = (0..values.len()).map(|j| self.nt + offset + j).collect();
             SparseRow::new(index, values.to_vec())
         };
         let mut rows = vec![
@@ -276,7 +298,7 @@ impl<'a> CoupledSystem<'a> {
         }
         for (rows, on_rail) in self.rows.iter().zip([w.left.on_rail, w.right.on_rail]) {
             for (j, (&ly, &lz)) in rows.lateral.iter().zip(&rows.vertical).enumerate() {
-                f[self.nv + rows.offset + j] += ly * on_rail[1] + lz * on_rail[2];
+                f[self.nt + rows.offset + j] += ly * on_rail[1] + lz * on_rail[2];
             }
         }
         if let Some(tangent) = tangent {
@@ -286,11 +308,10 @@ impl<'a> CoupledSystem<'a> {
         Ok(())
     }
 
-    /// The car-body wind load and the deck modal forces at `t`, added to `f`.
+    /// The car-body wind loads and the deck modal forces at `t`, added to `f`.
     fn add_wind(&self, t: f64, f: &mut [f64]) {
         let Some(w) = &self.wind else { return };
-        let (j0, j1, a) = w.weights(t, w.car.len());
-        let (l0, l1) = (w.car[j0], w.car[j1]);
+        let (j0, j1, a) = w.weights(t, w.samples());
         let ramp = self.params.wind_ramp;
         let fade = if t >= ramp {
             1.0
@@ -300,20 +321,32 @@ impl<'a> CoupledSystem<'a> {
             0.5 - 0.5 * (std::f64::consts::PI * t / ramp).cos()
         };
         let mix = |x0: f64, x1: f64| fade * ((1.0 - a) * x0 + a * x1);
-        let load = CarBodyLoad {
-            side: mix(l0.side, l1.side),
-            lift: mix(l0.lift, l1.lift),
-            roll: mix(l0.roll, l1.roll),
-            pitch: mix(l0.pitch, l1.pitch),
-            yaw: mix(l0.yaw, l1.yaw),
-        };
-        self.vehicle.add_carbody_load(load, f);
+        for (car, series) in w.car.iter().enumerate() {
+            let (l0, l1) = (series[j0], series[j1]);
+            let load = CarBodyLoad {
+                side: mix(l0.side, l1.side),
+                lift: mix(l0.lift, l1.lift),
+                roll: mix(l0.roll, l1.roll),
+                pitch: mix(l0.pitch, l1.pitch),
+                yaw: mix(l0.yaw, l1.yaw),
+            };
+            self.vehicle.add_carbody_load(load, self.car_mut(car, f));
+        }
         if !w.deck.is_empty() {
             let p = self.bridge.n_modes();
             for j in 0..p {
-                f[self.nv + j] += mix(w.deck[j0 * p + j], w.deck[j1 * p + j]);
+                f[self.nt + j] += mix(w.deck[j0 * p + j], w.deck[j1 * p + j]);
             }
         }
+    }
+
+    /// Car `car`'s part of a train vector.
+    pub(super) fn car_of<'v>(&self, car: usize, x: &'v [f64]) -> &'v [f64] {
+        &x[car * self.nv..(car + 1) * self.nv]
+    }
+
+    fn car_mut<'v>(&self, car: usize, x: &'v mut [f64]) -> &'v mut [f64] {
+        &mut x[car * self.nv..(car + 1) * self.nv]
     }
 }
 
@@ -357,13 +390,26 @@ impl CoupledSystem<'_> {
         mut tangent: Option<&mut Tangent>,
     ) -> Result<()> {
         f.fill(0.0);
-        for (fi, g) in f.iter_mut().zip(self.vehicle.gravity_load()) {
-            *fi += g;
+        for car in 0..self.params.cars {
+            let fc = self.car_mut(car, f);
+            for (fi, g) in fc.iter_mut().zip(self.vehicle.gravity_load()) {
+                *fi += g;
+            }
+            let (qc, vc) = (self.car_of(car, q), self.car_of(car, v));
+            match tangent.as_deref_mut() {
+                None => self.vehicle.nonlinear_force(qc, vc, fc, None),
+                Some(tangent) => {
+                    // The car's elements push rows over its own DOFs: shift them.
+                    let mut own = std::mem::take(&mut self.car_tangent);
+                    own.clear();
+                    self.vehicle.nonlinear_force(qc, vc, fc, Some(&mut own));
+                    tangent.append_shifted(&own, car * self.nv);
+                    self.car_tangent = own;
+                }
+            }
         }
-        self.vehicle
-            .nonlinear_force(q, v, f, tangent.as_deref_mut());
         self.add_wind(t, f);
-        for i in 0..WHEELSETS {
+        for i in 0..self.wheelsets.len() {
             self.add_contact(i, t, q, v, f, tangent.as_deref_mut())?;
         }
         if self.static_mode {
@@ -379,7 +425,7 @@ impl CoupledSystem<'_> {
     /// rolling radius at the static contact differs from r0 by the approach and the profile).
     pub(super) fn steady_rolling(&mut self, q: &[f64]) -> Result<Vec<f64>> {
         let mut v = vec![0.0; q.len()];
-        for i in 0..WHEELSETS {
+        for i in 0..self.wheelsets.len() {
             let pitch = self.wheelsets[i].pitch;
             let moment = |this: &mut Self, v: &[f64]| -> Result<f64> {
                 Ok(this.wheelset_contact(i, 0.0, q, v)?.moment[1])
@@ -404,7 +450,9 @@ impl CoupledSystem<'_> {
     fn add_static_holds(&self, q: &[f64], f: &mut [f64], tangent: Option<&mut Tangent>) {
         const K_HOLD: f64 = 1.0e8; // N/m or N·m/rad: stiff against the car, harmless at q = 0
         let mut held: Vec<usize> = self.wheelsets.iter().map(|d| d.pitch).collect();
-        held.extend(self.vehicle.dof(Body::CarBody, Motion::Longitudinal));
+        if let Some(x) = self.vehicle.dof(Body::CarBody, Motion::Longitudinal) {
+            held.extend((0..self.params.cars).map(|car| car * self.nv + x));
+        }
         for &j in &held {
             f[j] -= K_HOLD * q[j];
         }
@@ -416,10 +464,11 @@ impl CoupledSystem<'_> {
     }
 }
 
-fn wheelset_dofs(vehicle: &Vehicle, i: usize) -> WheelsetDofs {
-    let dof = |m| vehicle.dof(Body::Wheelset(i), m);
+/// Wheelset `i` of the car whose DOFs start at `offset`.
+fn wheelset_dofs(vehicle: &Vehicle, i: usize, offset: usize) -> WheelsetDofs {
+    let dof = |m| vehicle.dof(Body::Wheelset(i), m).map(|j| j + offset);
     // Every DOF set has y, z, roll, pitch and yaw for the wheelsets.
-    let must = |m| dof(m).unwrap_or(0);
+    let must = |m| dof(m).unwrap_or(offset);
     WheelsetDofs {
         x: dof(Motion::Longitudinal),
         y: must(Motion::Lateral),
@@ -481,7 +530,7 @@ impl CoupledSystem<'_> {
         rows: &mut [RailRows; 2],
     ) -> RailPair {
         let x = self.wheelset_position(i, t);
-        let (qb, vb) = (&q[self.nv..], &v[self.nv..]);
+        let (qb, vb) = (&q[self.nt..], &v[self.nt..]);
         let mut pair = RailPair::default();
         for (k, (rail, left)) in [(Rail::Left, true), (Rail::Right, false)]
             .into_iter()
@@ -510,4 +559,53 @@ impl CoupledSystem<'_> {
         }
         pair
     }
+}
+
+/// Checks the train settings: at least one car, cars spaced apart, couplers not negative.
+fn check_train(params: &SystemParams) -> Result<()> {
+    if params.cars == 0 {
+        return Err(Error::InvalidArgument {
+            name: "cars",
+            value: 0.0,
+            reason: "must be >= 1",
+        });
+    }
+    positive("car_spacing", params.car_spacing)?;
+    crate::error::non_negative("coupler_stiffness", params.coupler_stiffness)?;
+    crate::error::non_negative("coupler_damping", params.coupler_damping)?;
+    all_finite("coupler_height", &[params.coupler_height])
+}
+
+/// The train's linear block: the cars' matrices on the diagonal, and between neighbours
+/// a lateral and a vertical spring–damper joining the rear end of one car body to the
+/// front end of the next (at `car_spacing / 2` from each CG, at the coupler height).
+fn train_block(vehicle: &Vehicle, params: &SystemParams) -> Result<Block> {
+    let (nv, cars) = (vehicle.n_dofs(), params.cars);
+    let n = nv * cars;
+    let mut mats = [vehicle.mass(), vehicle.damping(), vehicle.stiffness()].map(|car| {
+        let mut m = vec![0.0; n * n];
+        for k in 0..cars {
+            for i in 0..nv {
+                let row = (k * nv + i) * n + k * nv;
+                m[row..row + nv].copy_from_slice(&car[i * nv..(i + 1) * nv]);
+            }
+        }
+        m
+    });
+    let height = params.coupler_height - vehicle.params.carbody.cg_height;
+    let half = 0.5 * params.car_spacing;
+    let end =
+        |sign: f64| vehicle.point_rows(Anchor::Body(Body::CarBody), [sign * half, 0.0, height]);
+    let (rear, front) = (end(-1.0), end(1.0));
+    for k in 0..cars.saturating_sub(1) {
+        for axis in [1, 2] {
+            let mut gap = SparseRow::default();
+            gap.extend_shifted(&rear[axis], 1.0, k * nv);
+            gap.extend_shifted(&front[axis], -1.0, (k + 1) * nv);
+            add_outer(&mut mats[1], n, &gap, params.coupler_damping);
+            add_outer(&mut mats[2], n, &gap, params.coupler_stiffness);
+        }
+    }
+    let [m, c, k] = mats;
+    Block::dense(n, m, c, k)
 }

@@ -22,6 +22,20 @@ pub struct SystemParams {
     /// motion), and the running car takes up the wind smoothly on the approach
     /// [default, assumed: 0.5 s].
     pub wind_ramp: f64,
+    /// Cars of the train, identical, car 0 leading [default: 1, the paper's single car].
+    pub cars: usize,
+    /// Distance between neighbouring car centres, m [default, assumed: 25.0 m; the
+    /// CRH3/Velaro intermediate car is 24.775 m long (physics §10)].
+    pub car_spacing: f64,
+    /// Lateral and vertical stiffness of the connection between neighbouring car-body ends
+    /// (coupler with its centring and the inter-car elements), N/m [default, assumed: 5e5].
+    pub coupler_stiffness: f64,
+    /// Lateral and vertical damping of that connection (inter-car dampers), N·s/m
+    /// [default, assumed: 2e4].
+    pub coupler_damping: f64,
+    /// Height of the connection above the rail top, m [default, assumed: 1.0 m, the usual
+    /// coupler height of high-speed multiple units].
+    pub coupler_height: f64,
 }
 
 impl Default for SystemParams {
@@ -34,6 +48,11 @@ impl Default for SystemParams {
             floor_height: 1.26,
             irregularity_ramp: 20.0,
             wind_ramp: 0.5,
+            cars: 1,
+            car_spacing: 25.0,
+            coupler_stiffness: 5.0e5,
+            coupler_damping: 2.0e4,
+            coupler_height: 1.0,
         }
     }
 }

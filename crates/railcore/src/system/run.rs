@@ -71,7 +71,7 @@ pub fn equilibrium(system: &mut CoupledSystem<'_>, options: &StaticOptions) -> R
     let mut q = vec![0.0; n];
     let axle_load = system.vehicle.total_mass() * GRAVITY / 4.0;
     let z0 = system.contact.static_approach(axle_load)?;
-    for d in system.wheelsets {
+    for d in &system.wheelsets {
         q[d.z] = z0;
     }
     // Equilibrium and steady rolling depend on each other through the creep forces:
@@ -113,7 +113,7 @@ pub fn simulate_from(
     start: &Equilibrium,
     options: &RunOptions,
 ) -> Result<RunResult> {
-    let mut channels = Channels::layout();
+    let mut channels = Channels::layout(system.params.cars);
     let record_every = options.record_every.max(1);
     let mut status = Status::Completed;
     let limit = system.params.derailment_lift;

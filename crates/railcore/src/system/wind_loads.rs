@@ -12,13 +12,19 @@ use crate::wind::synthesis::Hold;
 pub struct WindLoads {
     pub dt_w: f64,
     pub hold: Hold,
-    /// Car-body loads about its CG (track axes), one per sample.
-    pub car: Vec<CarBodyLoad>,
+    /// Car-body loads about each car's CG (track axes): one series per car of the train,
+    /// car 0 leading, one load per sample.
+    pub car: Vec<Vec<CarBodyLoad>>,
     /// Modal forces of the deck loads, `samples × n_modes` row-major (may be empty).
     pub deck: Vec<f64>,
 }
 
 impl WindLoads {
+    /// Number of samples (of the leading car's series).
+    pub fn samples(&self) -> usize {
+        self.car.first().map_or(0, Vec::len)
+    }
+
     /// Weights `(j0, j1, w1)`: the held value is `(1 − w1)·s[j0] + w1·s[j1]`.
     pub(super) fn weights(&self, t: f64, samples: usize) -> (usize, usize, f64) {
         let last = samples - 1;
@@ -31,27 +37,38 @@ impl WindLoads {
         }
     }
 
-    pub(super) fn check(&self, n_modes: usize) -> Result<()> {
+    /// One series per car, all of the same non-zero length, deck forces to match, all
+    /// finite.
+    pub(super) fn check(&self, n_modes: usize, cars: usize) -> Result<()> {
         positive("wind.dt_w", self.dt_w)?;
-        if self.car.is_empty() {
+        if self.car.len() != cars {
             return Err(Error::ShapeMismatch {
-                name: "wind.car",
-                found: 0,
-                expected: 1,
+                name: "wind.car (cars)",
+                found: self.car.len(),
+                expected: cars,
             });
         }
-        if !self.deck.is_empty() && self.deck.len() != self.car.len() * n_modes {
+        let samples = self.samples();
+        for series in &self.car {
+            if series.len() != samples || samples == 0 {
+                return Err(Error::ShapeMismatch {
+                    name: "wind.car (samples)",
+                    found: series.len(),
+                    expected: samples.max(1),
+                });
+            }
+            for l in series {
+                all_finite("wind.car", &[l.side, l.lift, l.roll, l.pitch, l.yaw])?;
+            }
+        }
+        if !self.deck.is_empty() && self.deck.len() != samples * n_modes {
             return Err(Error::ShapeMismatch {
                 name: "wind.deck",
                 found: self.deck.len(),
-                expected: self.car.len() * n_modes,
+                expected: samples * n_modes,
             });
         }
-        all_finite("wind.deck", &self.deck)?;
-        for l in &self.car {
-            all_finite("wind.car", &[l.side, l.lift, l.roll, l.pitch, l.yaw])?;
-        }
-        Ok(())
+        all_finite("wind.deck", &self.deck)
     }
 }
 
