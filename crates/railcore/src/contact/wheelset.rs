@@ -298,7 +298,8 @@ impl WheelsetContact {
         let (e, r0) = (self.pair.e, self.pair.r0);
         let (phi_s, phi_r) = (sigma * ws.roll, sigma * rail.roll);
         let (cs, ss) = (phi_s.cos(), phi_s.sin());
-        // The wheel profile origin (taping point, bottom of the nominal circle).
+        // The wheel profile origin (taping point, bottom of the nominal circle). The yawed
+        // axle's foreshortening, e (1 − cos ψ) inwards, is left out (docs/contact.md).
         let eta_ref = sigma * ws.y + e * cs + r0 * ss;
         let zeta_ref = r0 + ws.z + e * ss - r0 * cs;
         // Into the rail's frame: the rail turns by its roll about its nominal head point.
@@ -342,7 +343,8 @@ impl WheelsetContact {
         p: &Patch,
     ) -> PatchForces {
         let pt = &p.point;
-        let vertical = (-(pt.gap + rel.d_zeta)).min(pt.depth);
+        let yawed = yaw_correction(sigma, pt.radius, pt.angle, ws.yaw);
+        let vertical = (-(pt.gap + rel.d_zeta) + yawed.lowering).min(pt.depth + yawed.lowering);
         if vertical <= 0.0 {
             return PatchForces::default();
         }
@@ -354,7 +356,11 @@ impl WheelsetContact {
         let (u, v) = (self.pair.e + pt.s_wheel, -pt.radius);
         let (rho_eta, rho_zeta) = (u * cs - v * ss, u * ss + v * cs);
         let rho_y = sigma * rho_eta;
-        let position = [-ws.yaw.sin() * rho_y, ws.yaw.cos() * rho_y, rho_zeta];
+        let position = [
+            -ws.yaw.sin() * rho_y + yawed.lead,
+            ws.yaw.cos() * rho_y,
+            rho_zeta,
+        ];
         let gamma = pt.angle + sigma * rail.roll;
         let n = [0.0, -sigma * gamma.sin(), gamma.cos()];
         let t2 = [0.0, n[2], -n[1]];
@@ -471,6 +477,34 @@ impl WheelsetContact {
             }
         }
         Ok(0.5 * (lo + hi))
+    }
+}
+
+/// First-order 3-D effect of yaw on a contact found in the wheelset's cross-section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct YawCorrection {
+    /// Longitudinal shift of the contact point ahead of the axle's cross-section, m.
+    pub lead: f64,
+    /// How much lower the yawed wheel reaches over the rail's line than its cross-section, m.
+    pub lowering: f64,
+}
+
+/// The yawed wheel cut by the rail's vertical plane (the rail is a prism along x): at
+/// wheel radius `r`, contact angle `gamma` (positive towards the track centre) and yaw `psi`,
+/// the lowest point over the rail's line is not under the axle but at the wheel angle
+/// θ = tan γ · tan ψ, i.e. `lead = σ r tan γ tan ψ` ahead (σ = +1 left wheel, −1 right), and
+/// it is lower by `r (tan γ tan ψ)²/2` than the profile in the cross-section. Negligible on
+/// the tread (tan γ ≈ 0.03: 0.07 mm and 5 nm at 5 mrad), not at the flange (tan γ ≈ 2.3:
+/// 5.5 mm and 31 µm at 5 mrad; 22 mm and 0.5 mm at 20 mrad), where the lead is CONTACT's
+/// patch position (`contact_yaw.rs`). Applied per patch after the (yaw-free) table lookup,
+/// so a flange contact that only the yaw creates is not found (see `contact_yaw.rs`). Valid
+/// while tan γ tan ψ ≪ 1; the rail's common normal has no x component, so the normal
+/// direction is unchanged.
+pub fn yaw_correction(sigma: f64, r: f64, gamma: f64, psi: f64) -> YawCorrection {
+    let theta = gamma.tan() * psi.tan();
+    YawCorrection {
+        lead: sigma * r * theta,
+        lowering: 0.5 * r * theta * theta,
     }
 }
 
