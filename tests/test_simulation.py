@@ -236,3 +236,62 @@ def test_cars_closer_than_the_car_body_are_rejected_before_the_run():
     )
     with pytest.raises(railwind.ConfigError, match=r"vehicle.car_spacing = 22.0 m .* 24.775"):
         railwind.simulate(s)
+
+
+@pytest.fixture(scope="module")
+def two_cars():
+    s = railwind.Scenario.default().with_values(
+        {**SHORT, "vehicle.cars": 2, "wind.enabled": False, "track.irregularity": "none"}
+    )
+    return railwind.simulate(s, seed=1)
+
+
+def test_a_train_of_two_cars_crosses_with_the_second_cars_channels(two_cars):
+    assert two_cars.status == "completed", two_cars.summary["detail"]
+    ch = two_cars.channels
+    for name in ("carbody_lateral_acc", "carbody_vertical_acc", "P_w0_left", "Q_w3_right"):
+        assert np.all(np.isfinite(ch[f"car1_{name}"])), name
+        assert two_cars.units[f"car1_{name}"] == two_cars.units[name]
+    train = two_cars.summary["train"]
+    assert train["cars"] == 2 and set(train) >= {"car1", "max", "worst_car", "window"}
+    assert set(train["car1"]) == set(two_cars.summary["vehicle"])
+    for key, value in train["max"].items():
+        cars = (two_cars.summary["vehicle"][key], train["car1"][key])
+        assert value == max(cars) and train["worst_car"][key] == int(np.argmax(cars)), key
+    # the run lasts until the second car, 25 m behind, has left the bridge
+    lag = 25.0 / two_cars.scenario.run.speed
+    assert train["window"]["end_s"] == pytest.approx(two_cars.window[1] + lag)
+    assert ch["time"][-1] > train["window"]["end_s"]
+
+
+def test_without_wind_and_irregularities_both_cars_carry_the_same_wheel_loads(two_cars):
+    ch, t = two_cars.channels, two_cars.channels["time"]
+    lag = 25.0 / two_cars.scenario.run.speed
+    start, end = two_cars.window
+    weight = (47800.0 + 2 * 3500.0 + 4 * 1800.0) * 9.81 / 8
+    for wheel in range(4):
+        for side in ("left", "right"):
+            name = f"P_w{wheel}_{side}"
+            # each car over its own time on the bridge: the same track seen `lag` s later
+            lead = ch[name][(t >= start) & (t <= end)].mean()
+            second = ch[f"car1_{name}"][(t >= start + lag) & (t <= end + lag)].mean()
+            assert second == pytest.approx(lead, rel=0.01), name
+            assert lead == pytest.approx(weight, rel=0.05), name
+
+
+def test_run_command_sets_a_train_of_three_cars_in_wind(tmp_path):
+    args = ["run", "--out", str(tmp_path), "--seed", "2", "--set", "vehicle.cars=3"]
+    for key, value in SHORT.items():
+        args += ["--set", f"{key}={str(value).lower() if isinstance(value, bool) else value}"]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["status"] == "completed" and summary["train"]["cars"] == 3
+    peak = [summary["vehicle"]] + [summary["train"][f"car{k}"] for k in (1, 2)]
+    for key in ("derailment_coefficient_max", "wheel_load_reduction_max"):
+        assert summary["train"]["max"][key] == max(car[key] for car in peak)
+    # every car feels the wind (along +y): its leeward wheels carry more than the windward
+    with h5py.File(tmp_path / "timeseries.h5") as h5:
+        for prefix in ("", "car1_", "car2_"):
+            left, right = h5[f"{prefix}P_w0_left"][()], h5[f"{prefix}P_w0_right"][()]
+            assert np.mean(left) > np.mean(right) + 5e3, prefix
