@@ -192,6 +192,8 @@ fn result_dict<'py>(py: Python<'py>, run: RunResult) -> PyResult<Bound<'py, PyDi
     out.set_item("steps", run.steps)?;
     out.set_item("newton_iterations", run.newton_iterations)?;
     out.set_item("factorizations", run.factorizations)?;
+    out.set_item("static_s", run.static_seconds)?;
+    out.set_item("integration_s", run.integration_seconds)?;
     let channels = PyDict::new(py);
     let units = PyDict::new(py);
     let c = run.channels;
@@ -241,6 +243,7 @@ pub fn simulate_coupled<'py>(
         }
         None => None,
     };
+    let clock = std::time::Instant::now();
     let bridge = py.detach(|| Bridge::new(bridge_p)).map_err(to_py)?;
     let wind = match (wind_dt, car_loads) {
         (Some(dt_w), Some(car)) => Some(wind_loads(
@@ -256,6 +259,7 @@ pub fn simulate_coupled<'py>(
     };
     let result = py.detach(|| {
         let contact = WheelsetContact::new(&wheel, &rail, &contact_p)?;
+        let build_s = clock.elapsed().as_secs_f64();
         let mut coupled = CoupledSystem::new(
             &vehicle,
             &bridge,
@@ -264,7 +268,11 @@ pub fn simulate_coupled<'py>(
             wind,
             system_p,
         )?;
-        simulate(&mut coupled, &options)
+        simulate(&mut coupled, &options).map(|run| (run, build_s))
     });
-    result_dict(py, result.map_err(to_py_solver)?)
+    let (run, build_s) = result.map_err(to_py_solver)?;
+    let out = result_dict(py, run)?;
+    // The bridge's modes and the contact tables.
+    out.set_item("build_s", build_s)?;
+    Ok(out)
 }

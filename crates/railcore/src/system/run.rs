@@ -3,6 +3,7 @@
 //! A derailment or a failure stops the run and keeps what was recorded.
 
 use std::ops::ControlFlow;
+use std::time::Instant;
 
 use crate::error::{Error, Result};
 use crate::solver::generalized_alpha::{Options, integrate};
@@ -49,6 +50,9 @@ pub struct RunResult {
     pub newton_iterations: usize,
     /// Factorizations of the Newton matrix (fresh contact tangents).
     pub factorizations: usize,
+    /// Wall time of the static equilibrium and of the time integration (with recording), s.
+    pub static_seconds: f64,
+    pub integration_seconds: f64,
 }
 
 /// The static state a run starts from: the car at rest on the track under gravity (and
@@ -63,10 +67,13 @@ pub struct Equilibrium {
     pub residual_acceleration: f64,
     /// Newton iterations of the last static pass.
     pub iterations: usize,
+    /// Wall time of the equilibrium, s.
+    pub seconds: f64,
 }
 
 /// Static equilibrium of the system at t = 0 with the steady-rolling spins.
 pub fn equilibrium(system: &mut CoupledSystem<'_>, options: &StaticOptions) -> Result<Equilibrium> {
+    let clock = Instant::now();
     let n = system.n_dof();
     let mut q = vec![0.0; n];
     let axle_load = system.vehicle.total_mass() * GRAVITY / 4.0;
@@ -95,6 +102,7 @@ pub fn equilibrium(system: &mut CoupledSystem<'_>, options: &StaticOptions) -> R
         v,
         residual_acceleration,
         iterations,
+        seconds: clock.elapsed().as_secs_f64(),
     })
 }
 
@@ -113,6 +121,7 @@ pub fn simulate_from(
     start: &Equilibrium,
     options: &RunOptions,
 ) -> Result<RunResult> {
+    let clock = Instant::now();
     let mut channels = Channels::layout(system.params.cars);
     let record_every = options.record_every.max(1);
     let mut status = Status::Completed;
@@ -164,6 +173,8 @@ pub fn simulate_from(
         steps,
         newton_iterations,
         factorizations,
+        static_seconds: start.seconds,
+        integration_seconds: clock.elapsed().as_secs_f64(),
     })
 }
 
