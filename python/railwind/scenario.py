@@ -136,8 +136,21 @@ class SolverSection(Section):
     rho_inf: float = Field(
         0.9, ge=0, le=1, description="spectral radius at infinity of generalized-α [default]"
     )
-    tolerance: float = Field(1.0e-8, gt=0, description="Newton tolerance (relative residual)")
+    tolerance: float = Field(
+        1.0e-7,
+        gt=0,
+        lt=1,
+        description="Newton tolerance: residual relative to the sum of the force norms "
+        "[default, assumed: 1e-7; RMS and maxima of the default run move by < 2e-4 relative "
+        "against 1e-9, at half the cost]",
+    )
     max_iterations: int = Field(20, ge=1, description="Newton iterations per step")
+    matrix_reuse_steps: int = Field(
+        20,
+        ge=1,
+        description="steps a factored Newton matrix is reused while Newton contracts "
+        "(1: fresh each step) [default, assumed]",
+    )
     derailment_lift: float = Field(
         0.025, gt=0, description="wheel lift that stops a run as derailed, m [default, assumed]"
     )

@@ -157,7 +157,9 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
         {
             "dt": s.solver.dt,
             "rho_inf": s.solver.rho_inf,
+            "rel_tol": s.solver.tolerance,
             "max_iterations": s.solver.max_iterations,
+            "matrix_reuse_steps": s.solver.matrix_reuse_steps,
             "n_steps": n_steps,
             "record_every": record_every,
         },
