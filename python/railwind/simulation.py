@@ -19,6 +19,9 @@ taken over its own window on the bridge. Summary layout:
   ``car{n−1}`` with the keys of ``vehicle`` for each following car, ``max`` with the train-wide
   maximum of every ``*_max`` index of the cars (``max.derailment_coefficient_max`` …) and
   ``worst_car`` with the car (0-based) at which each of these maxima occurs.
+* ``timing``: ``wall_s`` of the native call and its ``real_time_factor``; the split into
+  ``wind_s`` (load synthesis, SCF integrals), ``build_s`` (bridge modes, contact tables),
+  ``static_s``, ``integration_s`` and ``summary_s`` (indices), all s; step and Newton counts.
 
 >>> import railwind
 >>> s = railwind.Scenario.default().with_values({"bridge.spans": 1, "run.speed": 80.0})
@@ -127,8 +130,10 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
             irr.left_lateral,
             irr.right_lateral,
         ]
+    clock = time.perf_counter()
     if s.wind.enabled:
         kwargs |= _wind(s, bridge, flat, duration)
+    wind_s = time.perf_counter() - clock
     if progress:
         progress(f"running {duration:.1f} s of simulated time ({n_steps} steps)")
     started = time.perf_counter()
@@ -170,7 +175,16 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
         progress(f"done in {wall:.1f} s")
     offset = flat["geometry.bogie_centre_distance"] / 2 + flat["geometry.wheelbase"] / 2
     window = ((-x_start - offset) / speed, (length - x_start + offset) / speed)
+    clock = time.perf_counter()
     summary = summarize(raw, window, s, wall=wall, simulated=duration)
+    summary["timing"] |= {
+        "wind_s": wind_s,
+        "build_s": raw["build_s"],
+        "static_s": raw["static_s"],
+        "integration_s": raw["integration_s"],
+        "summary_s": time.perf_counter() - clock,
+        "factorizations": raw["factorizations"],
+    }
     return Result(s, raw["channels"], raw["units"], summary, window, info=raw)
 
 
