@@ -203,6 +203,20 @@ def geometry_sweep(
     r0_right: float,
 ) -> dict[str, NDArray[np.float64]]: ...
 
+class WheelsetContactCore:
+    """railcore::contact::WheelsetContact (built by wheelset_contact_new)."""
+
+    def static_approach(self, axle_load: float) -> float: ...
+    def evaluate(
+        self,
+        state: list[float],  # y, z, roll, yaw, vy, vz, roll_rate, yaw_rate, spin_pert., speed
+        rails: list[list[float]],  # [left, right] × (y, z, vy, vz, roll)
+    ) -> dict[str, Any]: ...
+
+def wheelset_contact_new(
+    wheel: ProfileData, rail: ProfileData, params: dict[str, Any]
+) -> WheelsetContactCore: ...
+
 # --- system: one coupled car–track–bridge run -------------------------------------------------
 
 def simulate_coupled(

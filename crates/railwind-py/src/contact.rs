@@ -1,5 +1,6 @@
 //! Bindings of `railcore::contact`: profile readers and generators, Hertz, Kalker
-//! coefficients, creep forces, the rigid geometry sweep, and the wheelset contact.
+//! coefficients, creep forces, the rigid geometry sweep, and the wheelset contact
+//! (`wheelset_contact_new` and the methods of `WheelsetContactCore`).
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -9,6 +10,11 @@ use railcore::contact::fastsim::{FastsimGrid, fastsim};
 use railcore::contact::kalker::{Creepages, coefficients, linear, shen_hedrick_elkins};
 use railcore::contact::profile::{Profile, ProfileKind, TextOptions};
 use railcore::contact::search::Placement;
+use railcore::contact::tables::TableGrid;
+use railcore::contact::{
+    ContactParams, CreepLaw, PatchForces, RailPair, RailState, WheelForces, WheelsetContact,
+    WheelsetState,
+};
 
 use crate::{pick, to_py};
 
@@ -258,4 +264,174 @@ pub fn geometry_sweep<'py>(
         )?;
     }
     Ok(dict)
+}
+
+/// Contact parameters from a dict with the field names of `ContactParams` (SI units);
+/// missing keys keep railcore's defaults. `creep_law` is "shen_hedrick_elkins", "linear"
+/// or "fastsim" (with `fastsim_grid` strips and cells), `tables` false searches directly.
+fn wheelset_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
+    let p = ContactParams::default();
+    let get = |key: &str, default: f64| crate::dict_value(d, "contact parameter", key, default);
+    let law: String = crate::dict_value(
+        d,
+        "contact parameter",
+        "creep_law",
+        "shen_hedrick_elkins".to_string(),
+    )?;
+    let grid: usize = crate::dict_value(d, "contact parameter", "fastsim_grid", 40)?;
+    let grid = FastsimGrid {
+        strips: grid.max(2),
+        cells: grid.max(2),
+    };
+    let creep_law = pick(
+        "creep_law",
+        &law,
+        &[
+            ("shen_hedrick_elkins", CreepLaw::ShenHedrickElkins),
+            ("linear", CreepLaw::Linear),
+            ("fastsim", CreepLaw::Fastsim(grid)),
+        ],
+    )?;
+    let tables: bool = crate::dict_value(d, "contact parameter", "tables", true)?;
+    Ok(ContactParams {
+        gauge: get("gauge", p.gauge)?,
+        gauge_depth: get("gauge_depth", p.gauge_depth)?,
+        inclination: get("inclination", p.inclination)?,
+        flange_back_distance: get("flange_back_distance", p.flange_back_distance)?,
+        flange_back_position: get("flange_back_position", p.flange_back_position)?,
+        r0: get("r0", p.r0)?,
+        e: get("E", p.e)?,
+        nu: get("nu", p.nu)?,
+        mu: get("mu", p.mu)?,
+        creep_law,
+        table: tables.then(TableGrid::default),
+    })
+}
+
+/// `railcore::contact::WheelsetContact`, built once (profiles placed, tables built).
+#[pyclass(frozen, name = "WheelsetContactCore", module = "railwind._railcore")]
+pub struct PyWheelsetContact(WheelsetContact);
+
+/// Builds the wheelset contact of `wheel` on `rail` with `params` (see `wheelset_params`).
+#[pyfunction]
+pub fn wheelset_contact_new<'py>(
+    py: Python<'py>,
+    wheel: (
+        String,
+        PyReadonlyArray1<'py, f64>,
+        PyReadonlyArray1<'py, f64>,
+        f64,
+        String,
+    ),
+    rail: (
+        String,
+        PyReadonlyArray1<'py, f64>,
+        PyReadonlyArray1<'py, f64>,
+        f64,
+        String,
+    ),
+    params: &Bound<'py, PyDict>,
+) -> PyResult<PyWheelsetContact> {
+    let w = import(&wheel.0, &wheel.1, &wheel.2, wheel.3, &wheel.4)?;
+    let r = import(&rail.0, &rail.1, &rail.2, rail.3, &rail.4)?;
+    let p = wheelset_params(params)?;
+    let contact = py
+        .detach(|| WheelsetContact::new(&w, &r, &p))
+        .map_err(to_py)?;
+    Ok(PyWheelsetContact(contact))
+}
+
+/// One patch as a dict (SI units, track axes; creep forces in the contact frame).
+fn patch_dict<'py>(py: Python<'py>, p: &PatchForces) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("active", p.active)?;
+    d.set_item("normal", p.normal)?;
+    d.set_item("fx", p.creep.fx)?;
+    d.set_item("fy", p.creep.fy)?;
+    d.set_item("mz", p.creep.mz)?;
+    d.set_item("xi_x", p.creepages.xi_x)?;
+    d.set_item("xi_y", p.creepages.xi_y)?;
+    d.set_item("spin", p.creepages.spin)?;
+    d.set_item("angle", p.angle)?;
+    d.set_item("radius", p.radius)?;
+    d.set_item("s_wheel", p.s_wheel)?;
+    d.set_item("s_rail", p.s_rail)?;
+    d.set_item("penetration", p.penetration)?;
+    d.set_item("a", p.a)?;
+    d.set_item("b", p.b)?;
+    d.set_item("position", p.position.to_vec())?;
+    d.set_item("normal_direction", p.normal_direction.to_vec())?;
+    d.set_item("force", p.force.to_vec())?;
+    Ok(d)
+}
+
+/// One wheel as a dict: P, Q, longitudinal force, force on the rail, its two patches.
+fn wheel_dict<'py>(py: Python<'py>, w: &WheelForces) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("P", w.vertical)?;
+    d.set_item("Q", w.lateral)?;
+    d.set_item("longitudinal", w.longitudinal)?;
+    d.set_item("on_rail", w.on_rail.to_vec())?;
+    let patches = w
+        .patches
+        .iter()
+        .map(|p| patch_dict(py, p))
+        .collect::<PyResult<Vec<_>>>()?;
+    d.set_item("patches", patches)?;
+    Ok(d)
+}
+
+#[pymethods]
+impl PyWheelsetContact {
+    /// Wheelset z (m, negative = down) at which the centred wheelset carries `axle_load` (N).
+    fn static_approach(&self, py: Python<'_>, axle_load: f64) -> PyResult<f64> {
+        py.detach(|| self.0.static_approach(axle_load))
+            .map_err(to_py)
+    }
+
+    /// Contact forces for `state` = (y, z, roll, yaw, vy, vz, roll_rate, yaw_rate,
+    /// spin_perturbation, speed) and `rails` = ((y, z, vy, vz, roll) left, right).
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        state: [f64; 10],
+        rails: [[f64; 5]; 2],
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let [
+            y,
+            z,
+            roll,
+            yaw,
+            vy,
+            vz,
+            roll_rate,
+            yaw_rate,
+            spin_perturbation,
+            speed,
+        ] = state;
+        let ws = WheelsetState {
+            y,
+            z,
+            roll,
+            yaw,
+            vy,
+            vz,
+            roll_rate,
+            yaw_rate,
+            spin_perturbation,
+            speed,
+        };
+        let rail = |[y, z, vy, vz, roll]: [f64; 5]| RailState { y, z, vy, vz, roll };
+        let pair = RailPair {
+            left: rail(rails[0]),
+            right: rail(rails[1]),
+        };
+        let f = py.detach(|| self.0.evaluate(&ws, &pair)).map_err(to_py)?;
+        let d = PyDict::new(py);
+        d.set_item("left", wheel_dict(py, &f.left)?)?;
+        d.set_item("right", wheel_dict(py, &f.right)?)?;
+        d.set_item("force", f.force.to_vec())?;
+        d.set_item("moment", f.moment.to_vec())?;
+        Ok(d)
+    }
 }

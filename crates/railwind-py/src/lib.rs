@@ -60,6 +60,7 @@ mod _railcore {
     #[pymodule_export]
     use crate::contact::{
         creep_forces, geometry_sweep, hertz, kalker_coefficients, profile_builtin, profile_read,
+        wheelset_contact_new,
     };
     #[pymodule_export]
     use crate::on_track::{linear_critical_speed_on_track, modes_on_track};

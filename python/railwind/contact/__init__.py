@@ -1,5 +1,6 @@
 """Wheel–rail contact (physics §14): profiles, rigid contact geometry and conicity, Hertz
-normal contact, Kalker creep with Shen–Hedrick–Elkins saturation or FASTSIM.
+normal contact, Kalker creep with Shen–Hedrick–Elkins saturation or FASTSIM, and the
+contact of a whole wheelset (:class:`WheelsetContact`).
 
 The numerical work is done in the Rust core (``railcore::contact``); this package reads and
 holds profiles, checks arguments, and turns results into arrays, tables and figures.
@@ -18,9 +19,11 @@ from railwind.contact.conicity import equivalent_conicity
 from railwind.contact.creep import creep_forces, hertz, kalker_coefficients
 from railwind.contact.geometry import geometry
 from railwind.contact.profiles import Profile
+from railwind.contact.wheelset import WheelsetContact
 
 __all__ = [
     "Profile",
+    "WheelsetContact",
     "creep_forces",
     "equivalent_conicity",
     "geometry",
