@@ -12,7 +12,9 @@
 //! on nominal rails (centre at height r0 above the plane of the rail tops); roll is positive
 //! about +x (left wheel up), yaw about +z. The nominal spin is V/r0 about +y (rolling
 //! forward). Normal contact is elastic: the penetration of the rigid profiles, projected on
-//! the contact normal, is the Hertz approach; separated patches carry nothing.
+//! the contact normal, is the Hertz approach; separated patches carry nothing. Yaw moves each
+//! patch ahead of the axle and deepens it by the first-order 3-D correction of
+//! [`yaw_correction`], applied after the (yaw-free) search.
 //!
 //! The hot path (table lookup, Hertz, creep law) allocates nothing; it falls back on the
 //! direct search outside the table or where a cell's corners disagree (see [`super::tables`]).
