@@ -59,6 +59,10 @@ def test_assignments_parse_as_toml_values():
         ("[vehicle]\ncar_spacing = 0.0\n", "vehicle.car_spacing = 0.0"),
         ("[vehicle]\ncars = 2\ncar_spacing = 20.0\n", "the cars would overlap"),
         (
+            "[bridge]\nspans = 1\nspan_length = 20.0\n",
+            "wind.car.length = 25.0 m is longer than the bridge",
+        ),
+        (
             "[vehicle]\ncars = 2\n[wind]\ncar_load_model = 'points'\n",
             "vehicle.cars = 2 needs wind.car_load_model = 'scf'",
         ),

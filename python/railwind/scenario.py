@@ -243,6 +243,20 @@ class Scenario(Section):
         return self
 
     @model_validator(mode="after")
+    def _car_fits_bridge(self) -> Scenario:
+        from railwind.bridge import Bridge
+
+        set_values = {k: v for k, v in self.bridge.model_dump().items() if v is not None}
+        spec = Bridge(**set_values).resolved()
+        length = spec["spans"] * spec["span_length"]
+        if self.wind.car.length > length:
+            raise ValueError(
+                f"wind.car.length = {self.wind.car.length} m is longer than the bridge, "
+                f"bridge.spans × bridge.span_length = {length} m"
+            )
+        return self
+
+    @model_validator(mode="after")
     def _train_fits(self) -> Scenario:
         v = self.vehicle
         if v.cars > 1 and v.car_spacing < self.wind.car.length:
