@@ -48,7 +48,11 @@ fn steps(c: &mut Criterion) {
             ..SystemParams::default()
         };
         let options = RunOptions {
-            integrator: Options::new(1e-4),
+            // The scenario's default Newton tolerance (`solver.tolerance`).
+            integrator: Options {
+                rel_tol: 1e-7,
+                ..Options::new(1e-4)
+            },
             statics: StaticOptions::default(),
             n_steps: 2000,
             record_every: 20,
