@@ -16,8 +16,8 @@ use railcore::bridge::Bridge;
 use railcore::contact::{ContactParams, CreepLaw, WheelsetContact};
 use railcore::solver::{Options, Params, StaticOptions};
 use railcore::system::{
-    CoupledSystem, RunOptions, RunResult, Status, SystemParams, WindLoads, deck_modal_forces,
-    simulate,
+    CoupledSystem, RailPads, RunOptions, RunResult, Status, SystemParams, WindLoads,
+    deck_modal_forces, simulate,
 };
 use railcore::track::Irregularity;
 use railcore::vehicle::{CarBodyLoad, Vehicle};
@@ -78,7 +78,41 @@ fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
     p.coupler_stiffness = item(d, "coupler_stiffness", p.coupler_stiffness)?;
     p.coupler_damping = item(d, "coupler_damping", p.coupler_damping)?;
     p.coupler_height = item(d, "coupler_height", p.coupler_height)?;
+    p.rail_pads = rail_pads(d)?;
     Ok(p)
+}
+
+/// The rail-pad layer: on with `rail_pads = True` or any of its keys (the others keep
+/// their defaults, `railcore::system::RailPads`); off when none is given.
+fn rail_pads(d: &Bound<'_, PyDict>) -> PyResult<Option<RailPads>> {
+    const KEYS: [&str; 6] = [
+        "rail_mass_vertical",
+        "rail_mass_lateral",
+        "rail_pad_stiffness_vertical",
+        "rail_pad_stiffness_lateral",
+        "rail_pad_damping_vertical",
+        "rail_pad_damping_lateral",
+    ];
+    let mut any = item(d, "rail_pads", false)?;
+    for key in KEYS {
+        any |= !d.get_item(key)?.is_none_or(|v| v.is_none());
+    }
+    if !any {
+        return Ok(None);
+    }
+    let mut r = RailPads::default();
+    let fields = [
+        &mut r.mass_vertical,
+        &mut r.mass_lateral,
+        &mut r.stiffness_vertical,
+        &mut r.stiffness_lateral,
+        &mut r.damping_vertical,
+        &mut r.damping_lateral,
+    ];
+    for (key, field) in KEYS.into_iter().zip(fields) {
+        *field = item(d, key, *field)?;
+    }
+    Ok(Some(r))
 }
 
 fn run_options(d: &Bound<'_, PyDict>) -> PyResult<RunOptions> {

@@ -2,7 +2,9 @@
 //! train of identical cars (one car by default; neighbours joined at the car-body ends by
 //! lateral and vertical coupler spring–dampers) and the bridge's modal block, plus the
 //! nonlinear forces — suspension nonlinearities, wheel–rail contact of every wheelset
-//! against rails that follow the deck and the irregularities, and the held wind loads. The contact tangent is a forward difference in
+//! against rails that follow the deck and the irregularities (rigidly, or through the
+//! optional rail-pad layer of [`super::rail_pads`], whose rail masses then carry the
+//! contact), and the held wind loads. The contact tangent is a forward difference in
 //! each wheelset's 11 contact coordinates, computed only when the solver asks for a fresh
 //! Newton matrix (it reuses its factorization for several steps).
 
@@ -14,6 +16,7 @@ use crate::track::{Irregularity, RailIrregularity};
 use crate::vehicle::elements::{Anchor, add_outer};
 use crate::vehicle::{Body, CarBodyLoad, Motion, Vehicle};
 
+use super::rail_pads::PadLayer;
 use super::{SystemParams, WHEELSETS, WindLoads};
 
 /// Contact coordinates per wheelset: wheelset y, z, roll, yaw, pitch; left rail y, z, roll;
@@ -54,6 +57,8 @@ pub struct CoupledSystem<'a> {
     /// Every wheelset of the train, car by car (global DOF indices).
     pub(super) wheelsets: Vec<WheelsetDofs>,
     rows: [RailRows; 2],
+    /// The rail-pad layer, if on (its rail masses follow the bridge's coordinates).
+    pads: Option<PadLayer>,
     /// In the static step, springs on the DOFs that nothing holds at rest (wheelset spin,
     /// car-body x): exact, since no force depends on them there (their solution is 0).
     pub(super) static_mode: bool,
@@ -95,10 +100,19 @@ impl<'a> CoupledSystem<'a> {
         let nv = vehicle.n_dofs();
         let nt = params.cars * nv;
         let train = train_block(vehicle, &params)?;
-        let linear = LinearSystem::from_blocks(vec![train, bridge.modal_block()])?;
-        let wheelsets = (0..params.cars * WHEELSETS)
+        let mut blocks = vec![train, bridge.modal_block()];
+        let wheelsets: Vec<_> = (0..params.cars * WHEELSETS)
             .map(|i| wheelset_dofs(vehicle, i % WHEELSETS, (i / WHEELSETS) * nv))
             .collect();
+        let pads = match params.rail_pads {
+            Some(p) => {
+                let layer = PadLayer::new(p, nt + bridge.n_modes())?;
+                blocks.push(layer.block(wheelsets.len())?);
+                Some(layer)
+            }
+            None => None,
+        };
+        let linear = LinearSystem::from_blocks(blocks)?;
         let mut midspan = RailRows::default();
         bridge.midspan_rows(params.report_span, &mut midspan)?;
         Ok(Self {
@@ -113,6 +127,7 @@ impl<'a> CoupledSystem<'a> {
             nt,
             wheelsets,
             rows: Default::default(),
+            pads,
             static_mode: false,
             static_velocity: Vec::new(),
             midspan,
@@ -128,6 +143,12 @@ impl<'a> CoupledSystem<'a> {
     /// Number of DOFs of one car (car `k` owns `k·n..(k+1)·n`).
     pub fn car_dofs(&self) -> usize {
         self.nv
+    }
+
+    /// The first rail-mass DOF, if the rail-pad layer is on (wheelset `i` of the train
+    /// owns `first + 4i ..first + 4i + 4`: left rail y, z, right rail y, z).
+    pub fn rail_mass_dofs(&self) -> Option<usize> {
+        self.pads.as_ref().map(|p| p.dofs(0)[0])
     }
 
     /// Number of cars of the train.
@@ -160,7 +181,7 @@ impl<'a> CoupledSystem<'a> {
         }
     }
 
-    /// Rail states under wheelset `i` at time `t`; fills `self.rows` with the bridge rows.
+    /// The rails wheelset `i` meets at time `t`; fills `self.rows` with the bridge rows.
     fn rails(&mut self, i: usize, t: f64, q: &[f64], v: &[f64]) -> RailPair {
         let mut rows = std::mem::take(&mut self.rows);
         let pair = self.rail_pair(i, t, q, v, &mut rows);
@@ -266,9 +287,15 @@ impl<'a> CoupledSystem<'a> {
             unit(d.yaw),
             unit(d.pitch),
         ];
-        for rail in &self.rows {
-            rows.push(bridge_row(&rail.lateral, rail.offset));
-            rows.push(bridge_row(&rail.vertical, rail.offset));
+        let on_masses = self.pads.as_ref().map(|p| p.contact_rows(i));
+        for (k, rail) in self.rows.iter().enumerate() {
+            match &on_masses {
+                Some(masses) => rows.extend_from_slice(&masses[2 * k..2 * k + 2]),
+                None => {
+                    rows.push(bridge_row(&rail.lateral, rail.offset));
+                    rows.push(bridge_row(&rail.vertical, rail.offset));
+                }
+            }
             rows.push(bridge_row(&rail.roll, rail.offset));
         }
         rows
@@ -285,7 +312,13 @@ impl<'a> CoupledSystem<'a> {
         tangent: Option<&mut Tangent>,
     ) -> Result<()> {
         let ws = self.wheelset_state(i, q, v);
-        let rails = self.rails(i, t, q, v);
+        let mut rows = std::mem::take(&mut self.rows);
+        let base = self.track_pair(i, t, q, v, &mut rows);
+        self.rows = rows;
+        let rails = match &self.pads {
+            Some(p) => p.rails(i, &base, q, v),
+            None => base,
+        };
         let w = self.contact.evaluate(&ws, &rails)?;
         let d = self.wheelsets[i];
         f[d.y] += w.force[1];
@@ -296,16 +329,31 @@ impl<'a> CoupledSystem<'a> {
         if let Some(x) = d.x {
             f[x] += w.force[0];
         }
-        for (rows, on_rail) in self.rows.iter().zip([w.left.on_rail, w.right.on_rail]) {
-            for (j, (&ly, &lz)) in rows.lateral.iter().zip(&rows.vertical).enumerate() {
-                f[self.nt + rows.offset + j] += ly * on_rail[1] + lz * on_rail[2];
+        let on_rail = [w.left.on_rail, w.right.on_rail];
+        match &self.pads {
+            Some(p) => {
+                p.add_wheel_forces(i, on_rail, f);
+                p.add_pad_forces(i, &base, &self.rows, self.nt, q, v, f);
             }
+            None => self.add_rail_forces(on_rail, f),
         }
         if let Some(tangent) = tangent {
             let ct = self.contact_tangent(&ws, &rails)?;
             tangent.push_block(self.contact_rows(i), &ct.k, &ct.c);
+            if let Some(p) = &self.pads {
+                p.push_tangent(i, &self.rows, self.nt, tangent);
+            }
         }
         Ok(())
+    }
+
+    /// Adds the wheels' forces on rigid rails to the deck (through `self.rows`).
+    fn add_rail_forces(&self, on_rail: [[f64; 3]; 2], f: &mut [f64]) {
+        for (rows, on_rail) in self.rows.iter().zip(on_rail) {
+            for (j, (&ly, &lz)) in rows.lateral.iter().zip(&rows.vertical).enumerate() {
+                f[self.nt + rows.offset + j] += ly * on_rail[1] + lz * on_rail[2];
+            }
+        }
     }
 
     /// The car-body wind loads and the deck modal forces at `t`, added to `f`.
@@ -519,9 +567,28 @@ pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl CoupledSystem<'_> {
-    /// Rail states under wheelset `i` at time `t` (bridge motion plus irregularity), with
-    /// the bridge rows of the two rails left in `rows` (empty off the bridge).
+    /// The rail states wheelset `i` meets at time `t`: the track under it (see
+    /// [`Self::track_pair`]), or with the rail-pad layer its rail masses; the bridge rows of
+    /// the two rails are left in `rows` (empty off the bridge).
     pub(super) fn rail_pair(
+        &self,
+        i: usize,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        rows: &mut [RailRows; 2],
+    ) -> RailPair {
+        let base = self.track_pair(i, t, q, v, rows);
+        match &self.pads {
+            Some(p) => p.rails(i, &base, q, v),
+            None => base,
+        }
+    }
+
+    /// The track under wheelset `i` at time `t`: bridge motion plus irregularity (the rails
+    /// themselves without the rail-pad layer, the pads' base with it), with the bridge rows
+    /// of the two rails left in `rows` (empty off the bridge).
+    fn track_pair(
         &self,
         i: usize,
         t: f64,

@@ -6,19 +6,21 @@
 //!
 //! - [`params`]: the settings of a coupled run ([`SystemParams`]);
 //! - [`wind_loads`]: the held wind loads on car and deck ([`WindLoads`]);
+//! - [`rail_pads`]: the optional rail-pad/fastener layer under each wheel ([`RailPads`]);
 //! - [`coupled`]: the system the solver advances ([`CoupledSystem`], a [`crate::solver::Model`]);
 //! - [`channels`]: the recorded time histories ([`Channels`]);
 //! - [`run`]: static equilibrium, steady rolling and the time integration ([`simulate`]).
 //!
-//! State: `q = [q_vehicle ; q_bridge]`, the vehicle's DOFs then the bridge's modal
-//! coordinates. Track axes: x forward, y to the left, z up; the bridge starts at x = 0.
-//! The submodules touch the rest of railcore only through its public APIs.
+//! State: `q = [q_vehicle ; q_bridge ; q_rails]`, the vehicle's DOFs, the bridge's modal
+//! coordinates, then (only with the rail-pad layer) four rail-mass DOFs per wheelset.
+//! Track axes: x forward, y to the left, z up; the bridge starts at x = 0. The submodules touch the rest of railcore only through its public APIs.
 
 pub mod channels;
 pub mod coupled;
 pub mod modes;
 pub mod params;
 pub mod quadratic_eigen;
+pub mod rail_pads;
 pub mod run;
 pub mod stability;
 pub mod wind_loads;
@@ -26,6 +28,7 @@ pub mod wind_loads;
 pub use channels::Channels;
 pub use coupled::CoupledSystem;
 pub use params::SystemParams;
+pub use rail_pads::{DiscreteSupport, RailPads};
 pub use run::{Equilibrium, RunOptions, RunResult, Status, equilibrium, simulate, simulate_from};
 pub use wind_loads::{WindLoads, deck_modal_forces};
 

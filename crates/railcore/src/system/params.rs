@@ -1,5 +1,7 @@
 //! The settings of a coupled run ([`SystemParams`]), with their defaults and provenance.
 
+use super::RailPads;
+
 /// Settings of a coupled run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SystemParams {
@@ -36,6 +38,10 @@ pub struct SystemParams {
     /// Height of the connection above the rail top, m [default, assumed: 1.0 m, the usual
     /// coupler height of high-speed multiple units].
     pub coupler_height: f64,
+    /// The rail-pad/fastener layer between the rails and the deck (a moving rail mass on a
+    /// spring–damper under each wheel, [`RailPads`]); `None`: the rails follow the deck
+    /// rigidly [default: `None`].
+    pub rail_pads: Option<RailPads>,
 }
 
 impl Default for SystemParams {
@@ -53,6 +59,7 @@ impl Default for SystemParams {
             coupler_stiffness: 5.0e5,
             coupler_damping: 2.0e4,
             coupler_height: 1.0,
+            rail_pads: None,
         }
     }
 }
