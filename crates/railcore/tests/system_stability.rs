@@ -1,12 +1,14 @@
 //! Nonlinear stability of the CRH3 car on straight rigid track: a lateral kick of the
 //! wheelsets decays at 60 m/s; the nonlinear critical speed (decaying vs sustained
-//! oscillation after the kick), searched by bisection, lies above the study speeds.
+//! oscillation after the kick), searched by bisection; and by the EN 14363 guiding-force
+//! criterion the half-millimetre limit cycle is harmless and instability lies above the
+//! study speeds.
 
 use railcore::bridge::{Bridge, BridgeParams};
 use railcore::contact::profile::parse_simpack;
 use railcore::contact::{ContactParams, WheelsetContact};
 use railcore::system::SystemParams;
-use railcore::system::stability::{KickOptions, kicked_run, nonlinear_critical_speed};
+use railcore::system::stability::{Criterion, KickOptions, kicked_run, nonlinear_critical_speed};
 use railcore::vehicle::{DofSet, Vehicle, VehicleParams};
 
 fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
@@ -73,8 +75,13 @@ fn a_larger_kick_at_60_m_per_s_settles_on_a_half_millimetre_limit_cycle() {
 }
 
 fn search(kick: f64, speeds: (f64, f64)) -> Option<f64> {
+    search_by(Criterion::Decay, kick, speeds)
+}
+
+fn search_by(criterion: Criterion, kick: f64, speeds: (f64, f64)) -> Option<f64> {
     let (vehicle, bridge, contact) = parts();
     let options = KickOptions {
+        criterion,
         kick,
         ..KickOptions::default()
     };
@@ -90,15 +97,18 @@ fn search(kick: f64, speeds: (f64, f64)) -> Option<f64> {
     .unwrap();
     for r in &runs {
         eprintln!(
-            "kick {kick} m/s, V = {:6.2} m/s: envelope {:.5} -> {:.5} m (ratio {:.3}, completed {})",
+            "kick {kick} m/s, V = {:6.2} m/s: envelope {:.5} -> {:.5} m (ratio {:.3}), \
+             ΣY rms {:.0} N (limit {:.0} N), completed {}",
             r.speed,
             r.first,
             r.last,
             r.ratio(),
+            r.guiding_rms,
+            r.guiding_limit,
             r.completed
         );
     }
-    eprintln!("kick {kick} m/s: nonlinear critical speed {critical:?} m/s");
+    eprintln!("kick {kick} m/s, {criterion:?}: nonlinear critical speed {critical:?} m/s");
     critical
 }
 
@@ -112,4 +122,24 @@ fn nonlinear_critical_speeds_for_a_small_and_a_large_kick() {
     // A 0.1 m/s kick finds the half-millimetre limit cycle well below the study speeds.
     let large = search(0.1, (20.0, 160.0)).expect("unstable by 160 m/s");
     assert!(large > 20.0 && large < 60.0, "large kick: {large} m/s");
+}
+
+#[test]
+fn the_limit_cycle_is_far_below_the_guiding_force_limit_and_hunting_starts_above_the_study_speeds()
+{
+    // At 60 m/s the ±0.5 mm cycle loads the track by a few per cent of the EN 14363 limit
+    // (½ (10 kN + 2 P0/3) ≈ 54 kN for the CRH3's ≈ 147 kN axle load).
+    let r = at_60(0.1);
+    assert!(
+        (r.guiding_limit - 54.0e3).abs() < 3.0e3,
+        "limit {} N",
+        r.guiding_limit
+    );
+    assert!(
+        r.within_guiding_limit() && r.guiding_rms < 0.2 * r.guiding_limit,
+        "{r:?}"
+    );
+    // By that criterion the same kick makes the car unstable only above the studies' 80 m/s.
+    let critical = search_by(Criterion::GuidingForce, 0.1, (60.0, 200.0));
+    assert!(critical.is_none_or(|v| v > 80.0), "{critical:?}");
 }

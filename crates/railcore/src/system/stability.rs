@@ -2,6 +2,10 @@
 //! static equilibrium on the approach track the wheelsets are kicked laterally and the full
 //! nonlinear system (contact with flange, saturated creep, yaw-damper blow-off, bump stops)
 //! runs for a few seconds; the wheelsets' lateral oscillation either decays or is sustained.
+//! Two criteria ([`Criterion`]): the decay of the wheelset envelope, which flags any
+//! sustained oscillation (also a sub-millimetre limit cycle), and the running-safety limit
+//! of EN 14363 on the RMS of the sum of guiding forces ΣY of a wheelset, which flags hunting
+//! that loads the track.
 //!
 //! Owns [`KickOptions`], [`KickResponse`], [`kicked_run`] and [`nonlinear_critical_speed`].
 //! Relies on [`super::run`] ([`equilibrium`], [`simulate_from`]) and the channel
@@ -20,9 +24,21 @@ use super::{CoupledSystem, SystemParams, WHEELSETS};
 /// Envelope ratio (last / first window) below which a kicked run counts as decaying.
 pub const DECAYED: f64 = 0.5;
 
+/// When a kicked run counts as stable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Criterion {
+    /// The wheelsets' lateral envelope decays ([`KickResponse::decays`]).
+    #[default]
+    Decay,
+    /// The RMS of ΣY stays below the EN 14363 limit ([`KickResponse::within_guiding_limit`]).
+    GuidingForce,
+}
+
 /// How a kicked run is made.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KickOptions {
+    /// Which criterion [`nonlinear_critical_speed`] bisects on.
+    pub criterion: Criterion,
     /// Lateral velocity given to every wheelset at t = 0, m/s.
     pub kick: f64,
     /// Simulated time, s (the envelopes compare its first and last `window`).
@@ -38,6 +54,7 @@ impl Default for KickOptions {
     /// period and more).
     fn default() -> Self {
         Self {
+            criterion: Criterion::Decay,
             kick: 0.1,
             duration: 4.0,
             window: 1.0,
@@ -54,6 +71,13 @@ pub struct KickResponse {
     /// Largest |y| of any wheelset over the first and the last window, m.
     pub first: f64,
     pub last: f64,
+    /// Largest RMS over the wheelsets of ΣY (the wheelset lateral force) over the last
+    /// window, N.
+    pub guiding_rms: f64,
+    /// The EN 14363 limit of that RMS, `½ (10 kN + 2 P0 / 3)` with `P0` the static axle load,
+    /// N (EN 14363:2016 §7.6.3.2.3, instability; the sliding 100 m mean is taken here over
+    /// the last window).
+    pub guiding_limit: f64,
     /// False if the run stopped early (derailed or failed): then it counts as unstable.
     pub completed: bool,
 }
@@ -64,6 +88,19 @@ impl KickResponse {
     /// half over 3 s between window starts is a decay rate ζω ≳ 0.23 /s (ζ ≳ 0.01 at 4 Hz).
     pub fn decays(&self) -> bool {
         self.completed && self.last < DECAYED * self.first
+    }
+
+    /// True if the RMS of ΣY over the last window stays below the EN 14363 limit.
+    pub fn within_guiding_limit(&self) -> bool {
+        self.completed && self.guiding_rms < self.guiding_limit
+    }
+
+    /// Stable by `criterion`.
+    pub fn stable(&self, criterion: Criterion) -> bool {
+        match criterion {
+            Criterion::Decay => self.decays(),
+            Criterion::GuidingForce => self.within_guiding_limit(),
+        }
     }
 
     /// `last / first`: below 1 decaying, about 1 or above sustained.
@@ -127,19 +164,40 @@ pub fn kicked_run(
         }
         worst
     };
+    let guiding_rms = (0..WHEELSETS)
+        .map(|i| {
+            let h = c
+                .get(&format!("wheelset_lateral_force_w{i}"))
+                .unwrap_or(&[]);
+            let from = options.duration - options.window;
+            let tail: Vec<f64> = c
+                .time
+                .iter()
+                .zip(h)
+                .filter(|(t, _)| **t >= from)
+                .map(|(_, h)| *h)
+                .collect();
+            let n = tail.len().max(1) as f64;
+            let mean = tail.iter().sum::<f64>() / n;
+            (tail.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / n).sqrt()
+        })
+        .fold(0.0, f64::max);
+    let axle_load = vehicle.total_mass() * crate::vehicle::GRAVITY / WHEELSETS as f64;
     let end = c.time.last().copied().unwrap_or(0.0);
     Ok(KickResponse {
         speed: params.speed,
         first: envelope(0.0, options.window),
         last: envelope(options.duration - options.window, options.duration),
+        guiding_rms,
+        guiding_limit: 0.5 * (10.0e3 + 2.0 * axle_load / 3.0),
         completed: result.status == Status::Completed && end >= options.duration - 2.0 * options.dt,
     })
 }
 
 /// The nonlinear critical speed in `speeds = (from, to)` (m/s): bisection to `tol` (m/s) on
-/// whether a kicked run decays. Returns `(None, runs)` if the run at `to` still decays, and
-/// every run made, in order. `params.x_start` is moved back so that each run stays on the
-/// approach track.
+/// whether a kicked run is stable by `options.criterion`. Returns `(None, runs)` if the run
+/// at `to` is still stable, and every run made, in order. `params.x_start` is moved back so
+/// that each run stays on the approach track.
 ///
 /// Errors: `InvalidArgument` if the run at `from` does not decay or the range is empty;
 /// those of [`kicked_run`].
@@ -168,9 +226,9 @@ pub fn nonlinear_critical_speed(
             ..params
         };
         let r = kicked_run(vehicle, bridge, contact, p, options)?;
-        let decays = r.decays();
+        let stable = r.stable(options.criterion);
         runs.push(r);
-        Ok(decays)
+        Ok(stable)
     };
     if run(speeds.1)? {
         return Ok((None, runs));
@@ -179,7 +237,7 @@ pub fn nonlinear_critical_speed(
         return Err(Error::InvalidArgument {
             name: "speeds.0",
             value: speeds.0,
-            reason: "a kicked run does not decay even at the lowest speed of the range",
+            reason: "a kicked run is not stable even at the lowest speed of the range",
         });
     }
     let (mut lo, mut hi) = speeds;
