@@ -10,7 +10,7 @@ import pytest
 import study_cases
 from scipy import stats
 
-from railwind import ConfigError, plotting
+from railwind import ConfigError, Scenario, plotting
 from railwind.plotting import study_figures
 from railwind.study import (
     STUDIES,
@@ -19,6 +19,7 @@ from railwind.study import (
     aggregate,
     case_matrix,
     deviations,
+    fingerprint,
     run_cases,
 )
 
@@ -56,6 +57,24 @@ def test_rerun_resumes_and_reruns_only_what_is_missing(tmp_path):
     assert _summaries(again) == _summaries(first)
     assert len(seen) == 4
     assert not list((tmp_path / "cases").glob(".tmp-*"))
+
+
+def test_results_of_another_base_scenario_are_not_reused(tmp_path):
+    cases = case_matrix("wind-speed")[:2]
+    calls = []
+
+    def counting(case):
+        calls.append(case.name)
+        return study_cases.car_load_stats(case)
+
+    base = Scenario.default().model_dump(mode="json")
+    other = Scenario.default().with_values({"wind.z": 30.0}).model_dump(mode="json")
+    assert fingerprint(base) != fingerprint(other) and fingerprint(base) == fingerprint(base)
+    run_cases(cases, counting, tmp_path, fingerprint=fingerprint(base))
+    run_cases(cases, counting, tmp_path, fingerprint=fingerprint(base))
+    assert len(calls) == 2  # the second call resumed everything
+    run_cases(cases, counting, tmp_path, fingerprint=fingerprint(other))
+    assert len(calls) == 4  # another base: stale, run again
 
 
 def test_a_failing_case_is_recorded_and_the_study_goes_on(tmp_path):

@@ -194,6 +194,7 @@ def study(
         aggregate,
         case_matrix,
         deviations,
+        fingerprint,
         run_cases,
         simulate_case,
         write_table,
@@ -205,7 +206,8 @@ def study(
         base = base.with_values(dict(parse_assignment(a) for a in set_ or []))
         base = base.with_values({"output.figures": False})
         cases = case_matrix(name, seeds=seeds)
-        evaluate = partial(simulate_case, base.model_dump(mode="json"))
+        base_dict = base.model_dump(mode="json")
+        evaluate = partial(simulate_case, base_dict)
         with Progress(console=console) as bar:
             task = bar.add_task(f"{name}: {len(cases)} runs", total=len(cases))
             results = run_cases(
@@ -215,6 +217,7 @@ def study(
                 workers=workers,
                 scheduler=scheduler,
                 progress=lambda r: bar.advance(task),
+                fingerprint=fingerprint(base_dict),
             )
     except RailwindError as error:
         console.print(f"[red]error:[/red] {error}")

@@ -14,6 +14,7 @@ The case matrices of the paper's three studies (physics §16) are :func:`case_ma
 
 from __future__ import annotations
 
+import hashlib
 import json
 import multiprocessing
 import os
@@ -93,8 +94,12 @@ def run_cases(
     workers: int = 1,
     scheduler: str | None = None,
     progress: Callable[[CaseResult], None] | None = None,
+    fingerprint: str = "",
 ) -> list[CaseResult]:
     """Runs every case not yet finished under ``out`` and returns all results in case order.
+
+    ``fingerprint`` names what else the results depend on (the base scenario, the code's
+    version: :func:`fingerprint`); a stored case with another one is stale and runs again.
 
     ``workers`` > 1 uses a local process pool (start method ``forkserver``, one native thread
     per worker); ``scheduler`` (a Dask scheduler address such as ``tcp://host:8786``) sends the
@@ -106,13 +111,13 @@ def run_cases(
         raise ConfigError("case names must be unique")
     folder = Path(out) / "cases"
     folder.mkdir(parents=True, exist_ok=True)
-    done = {c.name: r for c in cases if (r := _load(folder, c)) is not None}
+    done = {c.name: r for c in cases if (r := _load(folder, c, fingerprint)) is not None}
     for result in done.values():
         if progress:
             progress(result)
     todo = [c for c in cases if c.name not in done]
     for result in _execute(todo, evaluate, workers, scheduler):
-        _store(folder, result)
+        _store(folder, result, fingerprint)
         done[result.case.name] = result
         if progress:
             progress(result)
@@ -172,24 +177,37 @@ def _dask_client(scheduler: str):
         raise ConfigError(f"cannot reach the Dask scheduler {scheduler!r}: {error}") from None
 
 
-def _store(folder: Path, result: CaseResult) -> None:
-    payload = json.dumps(asdict(result), indent=2, sort_keys=True)
+def fingerprint(base: dict[str, Any]) -> str:
+    """A short hash of the base scenario and railwind's version: results stored under another
+    fingerprint were computed from something else."""
+    from railwind import __version__
+
+    text = json.dumps({"base": base, "version": __version__}, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _store(folder: Path, result: CaseResult, fingerprint: str) -> None:
+    payload = json.dumps({**asdict(result), "fingerprint": fingerprint}, indent=2, sort_keys=True)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".json")
     with os.fdopen(fd, "w", encoding="utf-8") as handle:
         handle.write(payload)
     os.replace(tmp, folder / f"{result.case.name}.json")
 
 
-def _load(folder: Path, case: Case) -> CaseResult | None:
-    """The stored result of ``case`` if it finished with the same overrides; failed cases and
-    unreadable or stale files are run again."""
+def _load(folder: Path, case: Case, fingerprint: str) -> CaseResult | None:
+    """The stored result of ``case`` if it finished with the same overrides and fingerprint;
+    failed cases and unreadable or stale files are run again."""
     path = folder / f"{case.name}.json"
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return None
     stored = Case(**data.get("case", {}))
-    if data.get("status") != "ok" or stored != _normalized(case):
+    if (
+        data.get("status") != "ok"
+        or stored != _normalized(case)
+        or data.get("fingerprint", "") != fingerprint
+    ):
         return None
     return CaseResult(stored, "ok", summary=data.get("summary", {}))
 
