@@ -351,6 +351,10 @@ def deviations(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                 "reference_dt_w": ref["wind.dt_w"],
             }
             for key, value in row.items():
+                # indices only: run facts (timing, step counts, the static residual) vary
+                # with the machine and the solver, not with the discretization
+                if key.startswith(("timing.", "equilibrium.", "seed")):
+                    continue
                 if key.endswith(".mean") and ref.get(key):
                     dev[f"{key.removesuffix('.mean')}.deviation_pct"] = (
                         (value - ref[key]) / ref[key] * 100.0
