@@ -1,11 +1,12 @@
 //! The rail-pad/fastener layer of the coupled system: the static wheel positions drop by
-//! the pad compression P/k_p (springs in series); the rail mass between the linearized
+//! the pad compression P/k_p (springs in series), on the approach track and on the bridge,
+//! whose deflection the pads leave unchanged; the rail mass between the linearized
 //! Hertz spring and the pad rings at the closed-form frequency of that two-spring system;
 //! a crossing with irregularities changes the wheel–rail forces but not the car body; bad
 //! settings are errors naming the setting; the default layer is the Winkler solution of
 //! its docstring.
 
-use railcore::bridge::{Bridge, BridgeParams};
+use railcore::bridge::{Bridge, BridgeParams, RailRows};
 use railcore::contact::profile::parse_simpack;
 use railcore::contact::{ContactParams, WheelsetContact};
 use railcore::error::Error;
@@ -105,6 +106,39 @@ fn static_wheels_drop_by_the_pad_compression() {
                 "rail {rail_z}: {sag} m"
             );
         }
+    }
+}
+
+#[test]
+fn pads_carry_the_static_load_to_the_deck() {
+    // The car centred on mid-span of span 0: the pads pass the same loads to the deck, so
+    // the deck deflects as with rigid rails and the wheels sit P/k_p lower still.
+    let (vehicle, bridge, contact) = parts();
+    let pads = RailPads::default();
+    let statics = StaticOptions::default();
+    let solve = |pads: Option<RailPads>| {
+        let params = with_pads(pads, 0.5 * bridge.params().span_length);
+        let mut system =
+            CoupledSystem::new(&vehicle, &bridge, &contact, None, None, params).unwrap();
+        let eq = equilibrium(&mut system, &statics).unwrap();
+        let mut rows = RailRows::default();
+        bridge.midspan_rows(0, &mut rows).unwrap();
+        let qb = &eq.q[system.vehicle_dofs() + rows.offset..];
+        let midspan: f64 = rows.vertical.iter().zip(qb).map(|(r, q)| r * q).sum();
+        (eq, midspan)
+    };
+    let ((a, da), (b, db)) = (solve(None), solve(Some(pads)));
+    println!("mid-span deflection: rigid rails {da:.6e} m, pads {db:.6e} m");
+    assert!(da < -1e-4, "the car deflects the span: {da} m");
+    assert!((db / da - 1.0).abs() < 1e-3, "rigid {da} m, pads {db} m");
+    let expected = vehicle.total_mass() * GRAVITY / 8.0 / pads.stiffness_vertical;
+    for w in 0..4 {
+        let z = wheelset_z(&vehicle, w);
+        let drop = a.q[z] - b.q[z];
+        assert!(
+            (drop / expected - 1.0).abs() < 0.01,
+            "wheelset {w} on the bridge: drop {drop} m, P/k_p = {expected} m"
+        );
     }
 }
 
