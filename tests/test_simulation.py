@@ -295,3 +295,20 @@ def test_run_command_sets_a_train_of_three_cars_in_wind(tmp_path):
         for prefix in ("", "car1_", "car2_"):
             left, right = h5[f"{prefix}P_w0_left"][()], h5[f"{prefix}P_w0_right"][()]
             assert np.mean(left) > np.mean(right) + 5e3, prefix
+
+
+def test_the_rail_pad_layer_changes_the_wheel_loads_not_the_car_body(runs):
+    s = railwind.Scenario.default().with_values({**SHORT, "track.rail_pads": True})
+    padded = railwind.simulate(s.with_values({"wind.scf": True}), seed=2)
+    assert padded.status == "completed", padded.summary["detail"]
+    rigid, soft = runs[True].summary["vehicle"], padded.summary["vehicle"]
+    for key in ("carbody_lateral_acc_rms", "carbody_vertical_acc_rms"):
+        assert soft[key] == pytest.approx(rigid[key], rel=0.05), key
+    # the pads soften the wheel–rail contact: the dynamic wheel loads change visibly
+    change = abs(soft["wheel_rail_vertical_force_max"] / rigid["wheel_rail_vertical_force_max"] - 1)
+    assert change > 0.005, change
+
+
+def test_a_bad_rail_pad_value_is_named():
+    with pytest.raises(railwind.ConfigError, match=r"track\.rail_pad_stiffness_vertical"):
+        railwind.Scenario.default().with_values({"track.rail_pad_stiffness_vertical": -1.0})

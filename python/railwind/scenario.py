@@ -116,6 +116,29 @@ class TrackSection(Section):
     approach_after: float = Field(
         30.0, ge=0, description="rigid track after the bridge, m [default, assumed]"
     )
+    rail_pads: bool = Field(
+        False,
+        description="rail-pad/fastener layer: a moving rail mass per wheel on a pad "
+        "spring–damper to the deck (off: rails rigid on the deck) [default, assumed: off]",
+    )
+    rail_pad_stiffness_vertical: float | None = Field(
+        None, gt=0, description="pad layer, vertical stiffness per wheel, N/m (unset: 1.478e8)"
+    )
+    rail_pad_stiffness_lateral: float | None = Field(
+        None, gt=0, description="pad layer, lateral stiffness per wheel, N/m (unset: 5.26e7)"
+    )
+    rail_pad_damping_vertical: float | None = Field(
+        None, ge=0, description="pad layer, vertical damping per wheel, N·s/m (unset: 1.279e5)"
+    )
+    rail_pad_damping_lateral: float | None = Field(
+        None, ge=0, description="pad layer, lateral damping per wheel, N·s/m (unset: 6.57e4)"
+    )
+    rail_mass_vertical: float | None = Field(
+        None, gt=0, description="pad layer, rail mass per wheel moving vertically, kg (64.6)"
+    )
+    rail_mass_lateral: float | None = Field(
+        None, gt=0, description="pad layer, rail mass per wheel moving laterally, kg (49.8)"
+    )
 
     @model_validator(mode="after")
     def _band(self) -> TrackSection:

@@ -158,6 +158,7 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
             "report_span": report_span,
             "cars": s.vehicle.cars,
             "car_spacing": s.vehicle.car_spacing,
+            **_rail_pads(s),
         },
         {
             "dt": s.solver.dt,
@@ -186,6 +187,16 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
         "factorizations": raw["factorizations"],
     }
     return Result(s, raw["channels"], raw["units"], summary, window, info=raw)
+
+
+def _rail_pads(s: Scenario) -> dict[str, Any]:
+    """The rail-pad layer's settings for the core (none when it is off; unset values take the
+    core's defaults, railcore::system::rail_pads)."""
+    t = s.track
+    if not t.rail_pads:
+        return {}
+    names = [n for n in type(t).model_fields if n.startswith(("rail_pad_", "rail_mass_"))]
+    return {"rail_pads": True} | {n: getattr(t, n) for n in names if getattr(t, n) is not None}
 
 
 def _train_tail(s: Scenario, car_length: float) -> float:

@@ -59,7 +59,8 @@ pub struct RunResult {
 /// the loads at t = 0), its wheelsets spinning at the steady-rolling rates.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Equilibrium {
-    /// Displacements (vehicle DOFs, then bridge modal coordinates).
+    /// Displacements (train DOFs, bridge modal coordinates, then the rail masses of the
+    /// rail-pad layer if it is on).
     pub q: Vec<f64>,
     /// Velocities of steady rolling (the wheelset spins; zero elsewhere).
     pub v: Vec<f64>,
