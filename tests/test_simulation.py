@@ -312,3 +312,17 @@ def test_the_rail_pad_layer_changes_the_wheel_loads_not_the_car_body(runs):
 def test_a_bad_rail_pad_value_is_named():
     with pytest.raises(railwind.ConfigError, match=r"track\.rail_pad_stiffness_vertical"):
         railwind.Scenario.default().with_values({"track.rail_pad_stiffness_vertical": -1.0})
+
+
+def test_the_applied_car_loads_are_saved_and_plotted(runs, tmp_path):
+    result = runs[True]
+    loads = result.loads
+    assert set(loads) == {"time", "side", "lift", "roll"}
+    assert loads["time"][1] == pytest.approx(result.scenario.wind.dt_w)
+    # leeward side force in track axes (+y): the mean of the static load is positive
+    assert np.mean(loads["side"]) > 1e4
+    result.save(tmp_path, figures=True)
+    with h5py.File(tmp_path / "timeseries.h5") as h5:
+        assert h5["car_loads/side"].attrs["units"] == "N"
+        np.testing.assert_array_equal(h5["car_loads/roll"][:], loads["roll"])
+    assert (tmp_path / "car_loads.png").stat().st_size > 20_000

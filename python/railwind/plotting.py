@@ -101,7 +101,52 @@ def run_figures(result, out: Path) -> list[Path]:
         ax.set_ylabel(label, fontsize=8)
     axes[-1].set_xlabel("time, s")
     axes[0].set_title(f"status: {result.status}; shaded: car on the bridge")
-    return [_save(fig, Path(out) / "timeseries.png")]
+    paths = [_save(fig, Path(out) / "timeseries.png")]
+    if result.loads:
+        paths.append(car_load_spectra_figure(result, Path(out) / "car_loads.png"))
+    return paths
+
+
+def car_load_spectra_figure(result, path: Path) -> Path:
+    """Welch spectra of the buffeting side force, lift and rolling moment applied to the
+    leading car, beside the target spectra of eqs (18)–(20) for the side force and lift
+    (the SCF load model; the rolling moment applied is about the CG, the target's about the
+    coefficients' reference point, so it is shown alone)."""
+    from scipy.signal import welch
+
+    from railwind.wind import car_force_spectra
+
+    s, loads = result.scenario, result.loads
+    fs = 1.0 / s.wind.dt_w
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    target = None
+    if s.wind.car_load_model == "scf":
+        n = np.geomspace(0.01, fs / 2, 200)
+        w = s.wind
+        target = car_force_spectra(
+            n,
+            U=w.U,
+            V=s.run.speed,
+            z=w.z,
+            car=w.car,
+            scf=w.scf,
+            form=w.scf_form,
+            axes=w.axes,
+            terrain=w.terrain,
+            C=w.decay,
+        )
+    for ax, (name, unit) in zip(axes, (("side", "N"), ("lift", "N"), ("roll", "N·m")), strict=True):
+        x = loads[name]
+        f, p = welch(x - x.mean(), fs=fs, nperseg=min(256, x.size))
+        ax.loglog(f[1:], p[1:], lw=0.8, label="simulated")
+        if target is not None and name != "roll":
+            ax.loglog(n, target[name], "k--", lw=0.8, label="target (18)–(20)")
+        ax.set_title(f"{name} ({'with' if s.wind.scf else 'without'} SCF)")
+        ax.set_xlabel("n, Hz")
+        ax.set_ylabel(f"PSD, {unit}²/Hz")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    return _save(fig, path)
 
 
 # -- studies: the paper's Figs 7, 8, 10-13 -------------------------------------------------------

@@ -66,6 +66,10 @@ class Result:
     summary: dict[str, Any]
     window: tuple[float, float]
     info: dict[str, Any] = field(default_factory=dict)
+    #: The wind loads applied to the leading car body (track axes, about its CG, before the
+    #: fade-in): ``time`` (s, every ``wind.dt_w``), ``side``, ``lift`` (N), ``roll`` (N·m), and
+    #: ``pitch``, ``yaw`` (N·m) with point loads; empty without wind.
+    loads: dict[str, NDArray[np.float64]] = field(default_factory=dict)
 
     @property
     def status(self) -> str:
@@ -92,6 +96,8 @@ class Result:
                 d = h5.create_dataset(name, data=values)
                 d.attrs["units"] = self.units.get(name, "")
                 d.dims[0].attach_scale(t)
+            if self.loads:
+                _write_loads(h5.create_group("car_loads"), self.loads)
         if self.scenario.output.figures if figures is None else figures:
             from railwind.plotting import run_figures
 
@@ -186,7 +192,32 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
         "summary_s": time.perf_counter() - clock,
         "factorizations": raw["factorizations"],
     }
-    return Result(s, raw["channels"], raw["units"], summary, window, info=raw)
+    loads = _leading_car_loads(kwargs.get("car_loads"), s.wind.dt_w)
+    return Result(s, raw["channels"], raw["units"], summary, window, info=raw, loads=loads)
+
+
+LOAD_UNITS = {"side": "N", "lift": "N", "roll": "N m", "pitch": "N m", "yaw": "N m"}
+
+
+def _leading_car_loads(arrays, dt_w: float) -> dict[str, NDArray[np.float64]]:
+    """The applied loads of the leading car by name, with their time axis (s)."""
+    if arrays is None:
+        return {}
+    rows = [np.asarray(a)[0] if np.ndim(a) == 2 else np.asarray(a) for a in arrays]
+    out = {"time": np.arange(rows[0].size) * dt_w}
+    return out | dict(zip(LOAD_UNITS, rows, strict=False))
+
+
+def _write_loads(group, loads: dict[str, NDArray[np.float64]]) -> None:
+    """The car loads into an HDF5 group, each with its unit and the ``time`` scale."""
+    t = group.create_dataset("time", data=loads["time"])
+    t.attrs["units"] = "s"
+    t.make_scale("time")
+    for name, values in loads.items():
+        if name != "time":
+            d = group.create_dataset(name, data=values)
+            d.attrs["units"] = LOAD_UNITS[name]
+            d.dims[0].attach_scale(t)
 
 
 def _rail_pads(s: Scenario) -> dict[str, Any]:
