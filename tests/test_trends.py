@@ -1,0 +1,73 @@
+"""The trends of the paper (physics.md §2) on small but real coupled runs: two spans, a short
+approach, Δt = 2e-4 s, seed 0. Each pair with and without SCF shares its turbulence, so the
+differences are the SCFs' own, not sampling noise. The full-size numbers are in
+docs/reproduction.md."""
+
+import pytest
+
+import railwind
+
+SMALL = {
+    "bridge.spans": 2,
+    "track.approach_before": 30.0,
+    "track.approach_after": 5.0,
+    "solver.dt": 2e-4,
+    "wind.scf_form": "exponential",
+    "output.figures": False,
+}
+
+
+def _summary(**values):
+    base = railwind.Scenario.default().with_values(SMALL)
+    return railwind.simulate(base.with_values(values), seed=0).summary
+
+
+def _errors(**values):
+    """Relative errors (%) without vs with SCF: car lateral, car vertical, bridge vertical."""
+    with_scf = _summary(**values, **{"wind.scf": True})
+    without = _summary(**values, **{"wind.scf": False})
+    keys = [
+        ("vehicle", "carbody_lateral_acc_rms"),
+        ("vehicle", "carbody_vertical_acc_rms"),
+        ("bridge", "midspan_vertical_acc_rms"),
+    ]
+    return [(without[s][k] - with_scf[s][k]) / with_scf[s][k] * 100.0 for s, k in keys]
+
+
+@pytest.fixture(scope="module")
+def errors():
+    cases = {
+        "V40": {"run.speed": 40.0},
+        "V80": {"run.speed": 80.0},
+        "U20": {"wind.U": 20.0},
+        "U30": {"wind.U": 30.0},
+    }
+    return {name: _errors(**values) for name, values in cases.items()}
+
+
+def test_with_scfs_the_car_accelerations_are_smaller(errors):
+    for name, (lateral, vertical, _) in errors.items():
+        assert lateral > 0.0 and vertical > 0.0, (name, lateral, vertical)
+
+
+def test_the_gap_closes_as_the_vehicle_speed_rises(errors):
+    assert errors["V40"][0] > errors["V80"][0], errors
+    assert errors["V40"][1] > 2.0 * errors["V80"][1], errors
+
+
+def test_the_gap_widens_as_the_wind_speed_rises(errors):
+    assert errors["U30"][1] > errors["U20"][1] + 0.5, errors
+
+
+def test_the_bridge_vertical_acceleration_barely_changes(errors):
+    for name, (_, _, bridge) in errors.items():
+        assert abs(bridge) < 3.0, (name, bridge)
+
+
+def test_the_car_vertical_acceleration_falls_as_the_discrete_length_grows():
+    fine = _summary(**{"run.speed": 80.0, "wind.dt_w": 0.01})
+    coarse = _summary(**{"run.speed": 80.0, "wind.dt_w": 0.2})  # Δs = 0.8 m → 16 m
+    ratio = (
+        coarse["vehicle"]["carbody_vertical_acc_rms"] / fine["vehicle"]["carbody_vertical_acc_rms"]
+    )
+    assert ratio < 0.99, ratio
