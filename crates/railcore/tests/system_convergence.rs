@@ -4,21 +4,11 @@
 //! one-span crossing at 60 m/s with irregularities. Both runs sample every 1e-4 s (record
 //! every 1 and every 2 steps), so the comparison sees the same instants.
 
-use railcore::bridge::{Bridge, BridgeParams};
-use railcore::contact::profile::parse_simpack;
-use railcore::contact::{ContactParams, WheelsetContact};
+mod system_common;
+
 use railcore::solver::{Options, StaticOptions};
 use railcore::system::{CoupledSystem, RunOptions, Status, SystemParams, simulate};
 use railcore::track::{GenerateOptions, generate};
-use railcore::vehicle::{DofSet, Vehicle, VehicleParams};
-
-fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
-    let path = format!(
-        "{}/../../tests/data/contact_mbench/profiles/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
-}
 
 const CHANNELS: [&str; 3] = [
     "carbody_lateral_acc",
@@ -28,15 +18,9 @@ const CHANNELS: [&str; 3] = [
 
 /// RMS of each channel of [`CHANNELS`] over `t ∈ [from, to]` for a run at step `dt`.
 fn rms_at(dt: f64, from: f64, to: f64) -> Vec<f64> {
-    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
-    let bridge = Bridge::new(BridgeParams {
-        spans: 1,
-        ..BridgeParams::default()
-    })
-    .unwrap();
-    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
-    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
-    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
+    let vehicle = system_common::car();
+    let bridge = system_common::bridge(1);
+    let contact = system_common::contact();
     let irregularity = generate(&GenerateOptions::new(-80.0, 120.0, 3)).unwrap();
     let params = SystemParams {
         x_start: -30.0,

@@ -2,34 +2,18 @@
 //! loads against the car's weight), symmetry of a straight run without excitation, and a
 //! crossing with irregularities that stays finite and records every channel.
 
+mod system_common;
+
 use railcore::bridge::{Bridge, BridgeParams};
-use railcore::contact::profile::parse_simpack;
-use railcore::contact::{ContactParams, WheelsetContact};
+use railcore::contact::WheelsetContact;
 use railcore::solver::{Options, StaticOptions};
 use railcore::system::{CoupledSystem, RunOptions, Status, SystemParams, simulate};
 use railcore::track::{GenerateOptions, generate};
-use railcore::vehicle::{DofSet, GRAVITY, Vehicle, VehicleParams};
-
-fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
-    let path = format!(
-        "{}/../../tests/data/contact_mbench/profiles/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
-}
+use railcore::vehicle::{GRAVITY, Vehicle};
 
 fn parts_with(track_offset: f64) -> (Vehicle, Bridge, WheelsetContact) {
-    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
-    let mut params = BridgeParams {
-        spans: 2,
-        ..BridgeParams::default()
-    };
-    params.track.offset = track_offset;
-    let bridge = Bridge::new(params).unwrap();
-    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
-    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
-    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
-    (vehicle, bridge, contact)
+    let bridge = system_common::bridge_with_offset(2, track_offset);
+    (system_common::car(), bridge, system_common::contact())
 }
 
 fn parts() -> (Vehicle, Bridge, WheelsetContact) {

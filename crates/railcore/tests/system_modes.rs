@@ -4,22 +4,15 @@
 //! scaling of the creep damping against a direct linearization, a free wheelset's kinematic
 //! frequency against Klingel's formula, and the linear critical speed.
 
-use railcore::bridge::{Bridge, BridgeParams};
-use railcore::contact::profile::parse_simpack;
-use railcore::contact::{ContactParams, RailPair, WheelsetContact, WheelsetState};
+mod system_common;
+
+use railcore::bridge::Bridge;
+use railcore::contact::{RailPair, WheelsetContact, WheelsetState};
 use railcore::solver::StaticOptions;
 use railcore::system::SystemParams;
 use railcore::system::modes::{TrackLinearization, linear_critical_speed, linearize_on_track};
 use railcore::system::quadratic_eigen::quadratic_eigen;
-use railcore::vehicle::{Body, DofSet, Motion, Support, Vehicle, VehicleParams, vehicle_modes};
-
-fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
-    let path = format!(
-        "{}/../../tests/data/contact_mbench/profiles/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
-}
+use railcore::vehicle::{Body, Motion, Support, Vehicle, vehicle_modes};
 
 struct Parts {
     vehicle: Vehicle,
@@ -28,15 +21,9 @@ struct Parts {
 }
 
 fn parts() -> Parts {
-    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
-    let bridge = Bridge::new(BridgeParams {
-        spans: 2,
-        ..BridgeParams::default()
-    })
-    .unwrap();
-    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
-    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
-    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
+    let vehicle = system_common::car();
+    let bridge = system_common::bridge(2);
+    let contact = system_common::contact();
     Parts {
         vehicle,
         bridge,

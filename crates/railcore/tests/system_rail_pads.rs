@@ -6,9 +6,10 @@
 //! settings are errors naming the setting; the default layer is the Winkler solution of
 //! its docstring.
 
-use railcore::bridge::{Bridge, BridgeParams, RailRows};
-use railcore::contact::profile::parse_simpack;
-use railcore::contact::{ContactParams, WheelsetContact};
+mod system_common;
+
+use railcore::bridge::{Bridge, RailRows};
+use railcore::contact::WheelsetContact;
 use railcore::error::Error;
 use railcore::solver::{Options, StaticOptions};
 use railcore::system::{
@@ -16,26 +17,12 @@ use railcore::system::{
     SystemParams, equilibrium, simulate, simulate_from,
 };
 use railcore::track::{GenerateOptions, generate};
-use railcore::vehicle::{Body, DofSet, GRAVITY, Motion, Vehicle, VehicleParams};
-
-fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
-    let path = format!(
-        "{}/../../tests/data/contact_mbench/profiles/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
-}
+use railcore::vehicle::{Body, GRAVITY, Motion, Vehicle};
 
 fn parts() -> (Vehicle, Bridge, WheelsetContact) {
-    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
-    let bridge = Bridge::new(BridgeParams {
-        spans: 2,
-        ..BridgeParams::default()
-    })
-    .unwrap();
-    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
-    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
-    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
+    let vehicle = system_common::car();
+    let bridge = system_common::bridge(2);
+    let contact = system_common::contact();
     (vehicle, bridge, contact)
 }
 

@@ -4,31 +4,18 @@
 //! criterion the half-millimetre limit cycle is harmless and instability lies above the
 //! study speeds.
 
-use railcore::bridge::{Bridge, BridgeParams};
-use railcore::contact::profile::parse_simpack;
-use railcore::contact::{ContactParams, WheelsetContact};
+mod system_common;
+
+use railcore::bridge::Bridge;
+use railcore::contact::WheelsetContact;
 use railcore::system::SystemParams;
 use railcore::system::stability::{Criterion, KickOptions, kicked_run, nonlinear_critical_speed};
-use railcore::vehicle::{DofSet, Vehicle, VehicleParams};
-
-fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
-    let path = format!(
-        "{}/../../tests/data/contact_mbench/profiles/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
-}
+use railcore::vehicle::Vehicle;
 
 fn parts() -> (Vehicle, Bridge, WheelsetContact) {
-    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
-    let bridge = Bridge::new(BridgeParams {
-        spans: 1,
-        ..BridgeParams::default()
-    })
-    .unwrap();
-    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
-    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
-    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
+    let vehicle = system_common::car();
+    let bridge = system_common::bridge(1);
+    let contact = system_common::contact();
     (vehicle, bridge, contact)
 }
 

@@ -3,32 +3,19 @@
 //! couplers carry part of a side load on the leading car to its neighbour, and the rails
 //! balance the whole load (lateral momentum balance of the train in the steady state).
 
-use railcore::bridge::{Bridge, BridgeParams};
-use railcore::contact::profile::parse_simpack;
-use railcore::contact::{ContactParams, WheelsetContact};
+mod system_common;
+
+use railcore::bridge::Bridge;
+use railcore::contact::WheelsetContact;
 use railcore::solver::{Options, StaticOptions};
 use railcore::system::{CoupledSystem, RunOptions, Status, SystemParams, WindLoads, simulate};
-use railcore::vehicle::{CarBodyLoad, DofSet, GRAVITY, Vehicle, VehicleParams};
+use railcore::vehicle::{CarBodyLoad, GRAVITY, Vehicle};
 use railcore::wind::synthesis::Hold;
 
-fn profile(file: &str, name: &str, inclination: f64) -> railcore::contact::Profile {
-    let path = format!(
-        "{}/../../tests/data/contact_mbench/profiles/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    parse_simpack(&std::fs::read_to_string(path).unwrap(), name, inclination).unwrap()
-}
-
 fn parts() -> (Vehicle, Bridge, WheelsetContact) {
-    let vehicle = Vehicle::new(&VehicleParams::crh3(), DofSet::Reduced35).unwrap();
-    let bridge = Bridge::new(BridgeParams {
-        spans: 2,
-        ..BridgeParams::default()
-    })
-    .unwrap();
-    let wheel = profile("MBench_S1002_v3.prw", "S1002", 0.0);
-    let rail = profile("MBench_UIC60_v3.prr", "UIC60", 1.0 / 40.0);
-    let contact = WheelsetContact::new(&wheel, &rail, &ContactParams::default()).unwrap();
+    let vehicle = system_common::car();
+    let bridge = system_common::bridge(2);
+    let contact = system_common::contact();
     (vehicle, bridge, contact)
 }
 
