@@ -18,6 +18,15 @@ use railcore::contact::{
 
 use crate::{pick, to_py};
 
+/// A profile as `(kind, y, z, inclination, name)`: the plain data the Python profiles pass.
+pub(crate) type ProfileIn<'py> = (
+    String,
+    PyReadonlyArray1<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+    f64,
+    String,
+);
+
 /// A profile as plain data: (kind, y, z, inclination, name), SI units, canonical orientation.
 type ProfileData<'py> = (
     String,
@@ -188,27 +197,9 @@ pub fn creep_forces(
 #[allow(clippy::too_many_arguments)]
 pub fn geometry_sweep<'py>(
     py: Python<'py>,
-    wheel_left: (
-        String,
-        PyReadonlyArray1<'py, f64>,
-        PyReadonlyArray1<'py, f64>,
-        f64,
-        String,
-    ),
-    wheel_right: (
-        String,
-        PyReadonlyArray1<'py, f64>,
-        PyReadonlyArray1<'py, f64>,
-        f64,
-        String,
-    ),
-    rail: (
-        String,
-        PyReadonlyArray1<'py, f64>,
-        PyReadonlyArray1<'py, f64>,
-        f64,
-        String,
-    ),
+    wheel_left: ProfileIn<'py>,
+    wheel_right: ProfileIn<'py>,
+    rail: ProfileIn<'py>,
     y: PyReadonlyArray1<'py, f64>,
     roll: Option<f64>,
     gauge: f64,
@@ -219,13 +210,7 @@ pub fn geometry_sweep<'py>(
     r0_left: f64,
     r0_right: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let as_profile = |p: &(
-        String,
-        PyReadonlyArray1<'py, f64>,
-        PyReadonlyArray1<'py, f64>,
-        f64,
-        String,
-    )| import(&p.0, &p.1, &p.2, p.3, &p.4);
+    let as_profile = |p: &ProfileIn<'py>| import(&p.0, &p.1, &p.2, p.3, &p.4);
     let (wl, wr, rl) = (
         as_profile(&wheel_left)?,
         as_profile(&wheel_right)?,
@@ -316,20 +301,8 @@ pub struct PyWheelsetContact(WheelsetContact);
 #[pyfunction]
 pub fn wheelset_contact_new<'py>(
     py: Python<'py>,
-    wheel: (
-        String,
-        PyReadonlyArray1<'py, f64>,
-        PyReadonlyArray1<'py, f64>,
-        f64,
-        String,
-    ),
-    rail: (
-        String,
-        PyReadonlyArray1<'py, f64>,
-        PyReadonlyArray1<'py, f64>,
-        f64,
-        String,
-    ),
+    wheel: ProfileIn<'py>,
+    rail: ProfileIn<'py>,
     params: &Bound<'py, PyDict>,
 ) -> PyResult<PyWheelsetContact> {
     let w = import(&wheel.0, &wheel.1, &wheel.2, wheel.3, &wheel.4)?;

@@ -5,40 +5,21 @@
 
 use std::collections::HashMap;
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use railcore::bridge::{Bridge, BridgeParams};
-use railcore::contact::{ContactParams, WheelsetContact};
+use railcore::contact::WheelsetContact;
 use railcore::solver::StaticOptions;
 use railcore::system::SystemParams;
 use railcore::system::modes::{TrackLinearization, linear_critical_speed, linearize_on_track};
 use railcore::vehicle::Vehicle;
 
-use crate::contact::import as import_profile;
+use crate::contact::{ProfileIn, import as import_profile};
+use crate::system::contact_params;
 use crate::vehicle::{dof_set, params as vehicle_params};
-use crate::{dict_value, to_py};
-
-/// A profile as `(kind, y, z, inclination, name)`, as `simulate_coupled` takes it.
-type ProfileIn<'py> = (
-    String,
-    PyReadonlyArray1<'py, f64>,
-    PyReadonlyArray1<'py, f64>,
-    f64,
-    String,
-);
-
-/// The contact settings the linearization uses (gauge, inclination, friction, r0); the
-/// creep law stays the default (Shen–Hedrick–Elkins, linear at the static state).
-fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
-    let mut p = ContactParams::default();
-    p.gauge = dict_value(d, "setting", "gauge", p.gauge)?;
-    p.inclination = dict_value(d, "setting", "inclination", p.inclination)?;
-    p.mu = dict_value(d, "setting", "friction", p.mu)?;
-    p.r0 = dict_value(d, "setting", "r0", p.r0)?;
-    Ok(p)
-}
+use crate::to_py;
 
 /// `(damped frequency Hz, natural frequency Hz, damping ratio, names, energy shares p × 3)`.
 type TrackModes<'py> = (

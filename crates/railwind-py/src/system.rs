@@ -24,17 +24,9 @@ use railcore::vehicle::{CarBodyLoad, Vehicle};
 use railcore::wind::synthesis::Hold;
 
 use crate::bridge::{params as bridge_params, to_py_solver};
-use crate::contact::import as import_profile;
+use crate::contact::{ProfileIn, import as import_profile};
 use crate::vehicle::{dof_set, params as vehicle_params};
 use crate::{dict_value, pick, to_py};
-
-type ProfileIn<'py> = (
-    String,
-    PyReadonlyArray1<'py, f64>,
-    PyReadonlyArray1<'py, f64>,
-    f64,
-    String,
-);
 
 fn item<'py, T: FromPyObjectOwned<'py>>(
     d: &Bound<'py, PyDict>,
@@ -44,7 +36,7 @@ fn item<'py, T: FromPyObjectOwned<'py>>(
     dict_value(d, "setting", key, default)
 }
 
-fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
+pub(crate) fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
     let mut p = ContactParams::default();
     p.gauge = item(d, "gauge", p.gauge)?;
     p.inclination = item(d, "inclination", p.inclination)?;
