@@ -18,8 +18,8 @@ use railcore::vehicle::Vehicle;
 
 use crate::contact::{ProfileIn, import as import_profile};
 use crate::system::contact_params;
-use crate::vehicle::{dof_set, params as vehicle_params};
 use crate::to_py;
+use crate::vehicle::{dof_set, params as vehicle_params};
 
 /// `(damped frequency Hz, natural frequency Hz, damping ratio, names, energy shares p × 3)`.
 type TrackModes<'py> = (
