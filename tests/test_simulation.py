@@ -326,3 +326,21 @@ def test_the_applied_car_loads_are_saved_and_plotted(runs, tmp_path):
         assert h5["car_loads/side"].attrs["units"] == "N"
         np.testing.assert_array_equal(h5["car_loads/roll"][:], loads["roll"])
     assert (tmp_path / "car_loads.png").stat().st_size > 20_000
+
+
+def test_runs_that_differ_in_the_interval_share_their_turbulence():
+    # A common synthesis period makes Δt_w = 0.1 s the same lines and phases as 0.05 s, cut
+    # at its Nyquist frequency: the discretization study compares one turbulence record.
+    s = railwind.Scenario.default()
+    flat = simulation._vehicle(s).flat()
+    period = simulation.load_period(7.3)
+    assert period == 8.0
+    spectra = {}
+    for dt_w in (0.05, 0.1):
+        side = car_body_loads(s.with_values({"wind.dt_w": dt_w}), flat, period)[0]
+        assert side.size == round(period / dt_w)
+        spectra[dt_w] = np.fft.rfft(side) / side.size
+    fine, coarse = spectra[0.05], spectra[0.1]
+    lines = np.arange(coarse.size - 1)  # up to, not including, the coarse Nyquist line
+    gap = np.abs(fine[lines] - coarse[lines]).max() / np.abs(fine).max()
+    assert gap < 1e-4, gap

@@ -1,8 +1,11 @@
 """The trends of the paper (physics.md §2) on small but real coupled runs: two spans, a short
-approach, Δt = 2e-4 s, seed 0. Each pair with and without SCF shares its turbulence, so the
-differences are the SCFs' own, not sampling noise. The full-size numbers are in
+approach, Δt = 2e-4 s, the relative errors averaged over four seeds. Each pair with and without
+SCF shares its turbulence, so the car's differences are the SCFs' own; the bridge's vertical
+error of one short crossing scatters by a few per cent either way (the deck's own buffeting and
+the car's passage dominate it), hence the mean over seeds. The full-size numbers are in
 docs/reproduction.md."""
 
+import numpy as np
 import pytest
 
 import railwind
@@ -17,15 +20,20 @@ SMALL = {
 }
 
 
-def _summary(**values):
+SEEDS = range(4)
+
+pytestmark = pytest.mark.slow  # 34 short runs, about half a minute
+
+
+def _summary(seed=0, **values):
     base = railwind.Scenario.default().with_values(SMALL)
-    return railwind.simulate(base.with_values(values), seed=0).summary
+    return railwind.simulate(base.with_values(values), seed=seed).summary
 
 
-def _errors(**values):
+def _errors(seed, **values):
     """Relative errors (%) without vs with SCF: car lateral, car vertical, bridge vertical."""
-    with_scf = _summary(**values, **{"wind.scf": True})
-    without = _summary(**values, **{"wind.scf": False})
+    with_scf = _summary(seed, **values, **{"wind.scf": True})
+    without = _summary(seed, **values, **{"wind.scf": False})
     keys = [
         ("vehicle", "carbody_lateral_acc_rms"),
         ("vehicle", "carbody_vertical_acc_rms"),
@@ -35,19 +43,29 @@ def _errors(**values):
 
 
 @pytest.fixture(scope="module")
-def errors():
+def by_seed():
+    """Per case, the errors of every seed: an array seeds × (lateral, vertical, bridge)."""
     cases = {
         "V40": {"run.speed": 40.0},
         "V80": {"run.speed": 80.0},
         "U20": {"wind.U": 20.0},
         "U30": {"wind.U": 30.0},
     }
-    return {name: _errors(**values) for name, values in cases.items()}
+    return {
+        name: np.array([_errors(seed, **values) for seed in SEEDS])
+        for name, values in cases.items()
+    }
 
 
-def test_with_scfs_the_car_accelerations_are_smaller(errors):
-    for name, (lateral, vertical, _) in errors.items():
-        assert lateral > 0.0 and vertical > 0.0, (name, lateral, vertical)
+@pytest.fixture(scope="module")
+def errors(by_seed):
+    """The mean over seeds of each error."""
+    return {name: e.mean(axis=0) for name, e in by_seed.items()}
+
+
+def test_with_scfs_the_car_accelerations_are_smaller(by_seed):
+    for name, e in by_seed.items():
+        assert (e[:, 0] > 0.0).all() and (e[:, 1] > 0.0).all(), (name, e)
 
 
 def test_the_gap_closes_as_the_vehicle_speed_rises(errors):
@@ -61,7 +79,9 @@ def test_the_gap_widens_as_the_wind_speed_rises(errors):
 
 def test_the_bridge_vertical_acceleration_barely_changes(errors):
     for name, (_, _, bridge) in errors.items():
-        assert abs(bridge) < 3.0, (name, bridge)
+        assert abs(bridge) < 2.5, (name, bridge)
+    # while the car's vertical error is clearly positive at every case
+    assert min(e[1] for e in errors.values()) > 1.0, errors
 
 
 def test_the_car_vertical_acceleration_falls_as_the_discrete_length_grows():

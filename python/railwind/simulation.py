@@ -32,6 +32,7 @@ taken over its own window on the bridge. Summary layout:
 from __future__ import annotations
 
 import json
+import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -457,12 +458,33 @@ def car_body_loads(
     return [car["side"], car["lift"], -car["roll"], -car["pitch"], car["yaw"]]
 
 
+def load_period(duration: float) -> float:
+    """The length (s) over which a run's wind loads are synthesized: the smallest even,
+    7-smooth whole number of seconds ≥ ``duration``. It is then also the FFT period of every
+    Δt_w that divides 1 s (0.01, 0.02, 0.05, 0.1, 0.2 s …), so runs that differ only in Δt_w
+    share their frequency lines (Δn = 1/period) and phases: the coarser interval only cuts
+    the lines above its Nyquist frequency, and the discretization study compares the same
+    turbulence."""
+    period = max(2, math.ceil(duration))
+    while period % 2 or not _seven_smooth(period):
+        period += 1
+    return float(period)
+
+
+def _seven_smooth(m: int) -> bool:
+    for p in (2, 3, 5, 7):
+        while m % p == 0:
+            m //= p
+    return m == 1
+
+
 def _wind(s: Scenario, bridge: Bridge, flat: dict[str, float], duration: float) -> dict:
     w = s.wind
+    period = load_period(duration + w.dt_w)
     out = {
         "wind_dt": w.dt_w,
         "wind_hold": w.hold,
-        "car_loads": car_body_loads(s, flat, duration + w.dt_w),
+        "car_loads": car_body_loads(s, flat, period),
     }
     if w.bridge_loads:
         deck = deck_wind_loads(
@@ -470,7 +492,7 @@ def _wind(s: Scenario, bridge: Bridge, flat: dict[str, float], duration: float) 
             U=w.U,
             z=w.z,
             dt_w=w.dt_w,
-            duration=duration + w.dt_w,
+            duration=period,
             seed=s.run.seed,
             terrain=w.terrain,
             C=w.decay,
