@@ -287,6 +287,10 @@ def test_run_command_sets_a_train_of_three_cars_in_wind(tmp_path):
     assert result.exit_code == 0, result.output
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["status"] == "completed" and summary["train"]["cars"] == 3
+    worst = summary["train"]["worst_car"]["derailment_coefficient_max"]
+    assert f"(car {worst})" in result.output and "train.max.derailment_coefficient_max" in (
+        result.output
+    )
     peak = [summary["vehicle"]] + [summary["train"][f"car{k}"] for k in (1, 2)]
     for key in ("derailment_coefficient_max", "wheel_load_reduction_max"):
         assert summary["train"]["max"][key] == max(car[key] for car in peak)

@@ -158,6 +158,12 @@ def _print_summary(summary: dict) -> None:
         for key, value in summary[section].items():
             text = "–" if value is None else f"{value:.4g}"
             table.add_row(f"{section}.{key}", text)
+    train = summary.get("train")
+    if train:
+        # the train-wide maxima, with the car (0 = leading) where each occurs
+        for key, value in train["max"].items():
+            text = "–" if value is None else f"{value:.4g} (car {train['worst_car'][key]})"
+            table.add_row(f"train.max.{key}", text)
     console.print(table)
 
 
