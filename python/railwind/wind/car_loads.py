@@ -50,9 +50,7 @@ def car_wind_loads(
     """
     choice("axes", axes, AXES)
     car = CarAerodynamics() if car is None else car
-    arm = float(cg_height) - float(reference_height)
-    if not np.isfinite(arm):
-        raise ConfigError(f"cg_height − reference_height must be finite, got {arm!r}")
+    arm = moment_arm(cg_height, reference_height)
     processes = car_load_processes(
         U=U,
         V=positive("V", V),
@@ -67,12 +65,35 @@ def car_wind_loads(
         C=C,
         car=car_index,
     )
+    u, w = processes["u"], processes["w"]
+    loads = quasi_steady_loads(car, U, axes, u, w, arm)
+    return {"time": processes["time"], **loads, "u": u, "w": w}
+
+
+def moment_arm(cg_height: float, reference_height: float) -> float:
+    """``h_CG − h_ref`` (m), the arm that carries the coefficients' moment to the CG."""
+    arm = float(cg_height) - float(reference_height)
+    if not np.isfinite(arm):
+        raise ConfigError(f"cg_height − reference_height must be finite, got {arm!r}")
+    return arm
+
+
+def quasi_steady_loads(
+    car: CarAerodynamics,
+    U: float,
+    axes: str,
+    u: NDArray[np.float64],
+    w: NDArray[np.float64],
+    arm: float,
+) -> dict[str, NDArray[np.float64]]:
+    """Side force, lift (N) and rolling moment about the CG (N·m) from the span-averaged
+    turbulence ``u``, ``w`` (m/s, any shape): the mean loads plus the linearized buffeting
+    (physics §7.1, §7.4), the moment carried by ``M_CG = M_ref − F_y·arm``."""
     mean = static_loads(car, U)
     gains = buffeting_gains(car, U, axes)
-    u, w = processes["u"], processes["w"]
     loads = {name: mean[name] + g_u * u + g_w * w for name, (g_u, g_w) in gains.items()}
     loads["roll"] = loads["roll"] - loads["side"] * arm
-    return {"time": processes["time"], **loads, "u": u, "w": w}
+    return loads
 
 
 def car_wind_load_variance(

@@ -27,9 +27,9 @@ from numpy.typing import NDArray
 
 from railwind._checks import choice, positive
 from railwind.errors import ConfigError
-from railwind.wind.car_loads import car_wind_loads
+from railwind.wind.car_loads import car_wind_loads, moment_arm, quasi_steady_loads
 from railwind.wind.coherence import running_coherence
-from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, static_loads
+from railwind.wind.forces import AXES, CarAerodynamics
 from railwind.wind.spectra import DEFAULT_DECAY
 from railwind.wind.synthesis import (
     SynthesisGrid,
@@ -154,15 +154,8 @@ def train_wind_loads(
         return {"time": one["time"], "x": x} | {
             k: one[k][None, :] for k in ("side", "lift", "roll", "u", "w")
         }
-    arm = float(cg_height) - float(reference_height)
-    if not np.isfinite(arm):
-        raise ConfigError(f"cg_height − reference_height must be finite, got {arm!r}")
+    arm = moment_arm(cg_height, reference_height)
     processes = train_load_processes(cars=cars, spacing=spacing, L=car.length, **common)
     u, w = processes["u"], processes["w"]
-    # the quasi-steady combination of car_wind_loads, car by car (physics §7.1, §7.4)
-    mean = static_loads(car, U)
-    out = {"time": processes["time"], "x": x, "u": u, "w": w}
-    for name, (g_u, g_w) in buffeting_gains(car, U, axes).items():
-        out[name] = mean[name] + g_u * u + g_w * w
-    out["roll"] = out["roll"] - out["side"] * arm
-    return out
+    loads = quasi_steady_loads(car, U, axes, u, w, arm)
+    return {"time": processes["time"], "x": x, "u": u, "w": w, **loads}
