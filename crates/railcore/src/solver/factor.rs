@@ -333,20 +333,6 @@ impl WoodburyWork {
             }
         }
     }
-
-    /// [`Self::factor`] then [`Self::apply`]: one solve with a fresh factorization.
-    pub fn solve(
-        &mut self,
-        s: &mut BlockFactor,
-        rows: &[SparseRow],
-        sizes: &[usize],
-        w: &[f64],
-        b: &mut [f64],
-    ) -> Result<()> {
-        self.factor(s, rows, sizes, w)?;
-        self.apply(s, b);
-        Ok(())
-    }
 }
 
 #[cfg(test)]
@@ -404,9 +390,9 @@ mod tests {
             }
             let rhs = [1.0, 2.0, 3.0, 4.0];
             let mut x = rhs.to_vec();
-            WoodburyWork::default()
-                .solve(&mut s, &rows, sizes, &w, &mut x)
-                .unwrap();
+            let mut work = WoodburyWork::default();
+            work.factor(&s, &rows, sizes, &w).unwrap();
+            work.apply(&mut s, &mut x);
             for i in 0..4 {
                 let ax: f64 = (0..4).map(|j| a[i * 4 + j] * x[j]).sum();
                 assert!((ax - rhs[i]).abs() < 1e-12, "{ax} vs {}", rhs[i]);

@@ -34,7 +34,7 @@ pub(super) struct WheelsetDofs {
     pub(super) yaw: usize,
 }
 
-/// The cached contact tangent of one wheelset in its contact coordinates.
+/// The contact tangent of one wheelset in its contact coordinates.
 #[derive(Debug, Clone)]
 struct ContactTangent {
     k: [f64; R * R],
@@ -359,7 +359,7 @@ impl<'a> CoupledSystem<'a> {
     /// The car-body wind loads and the deck modal forces at `t`, added to `f`.
     fn add_wind(&self, t: f64, f: &mut [f64]) {
         let Some(w) = &self.wind else { return };
-        let (j0, j1, a) = w.weights(t, w.samples());
+        let (j0, j1, a) = w.weights(t);
         let ramp = self.params.wind_ramp;
         let fade = if t >= ramp {
             1.0

@@ -26,8 +26,8 @@ impl WindLoads {
     }
 
     /// Weights `(j0, j1, w1)`: the held value is `(1 − w1)·s[j0] + w1·s[j1]`.
-    pub(super) fn weights(&self, t: f64, samples: usize) -> (usize, usize, f64) {
-        let last = samples - 1;
+    pub(super) fn weights(&self, t: f64) -> (usize, usize, f64) {
+        let last = self.samples() - 1;
         let u = (t / self.dt_w).max(0.0);
         let j = (u.floor() as usize).min(last);
         match self.hold {
