@@ -52,6 +52,7 @@ from railwind.vehicle import VehicleParams
 from railwind.wind.car_loads import car_wind_loads
 from railwind.wind.car_points import car_point_wind_loads, point_resultant
 from railwind.wind.deck_loads import deck_wind_loads
+from railwind.wind.synthesis import SynthesisGrid
 from railwind.wind.train_loads import train_wind_loads
 
 PROFILE_PAIRS = {"s1002_uic60": ("s1002", "uic60"), "lma_60n": ("lma", "rail_60n")}
@@ -460,22 +461,13 @@ def car_body_loads(
 
 def load_period(duration: float) -> float:
     """The length (s) over which a run's wind loads are synthesized: the smallest even,
-    7-smooth whole number of seconds ≥ ``duration``. It is then also the FFT period of every
-    Δt_w that divides 1 s (0.01, 0.02, 0.05, 0.1, 0.2 s …), so runs that differ only in Δt_w
-    share their frequency lines (Δn = 1/period) and phases: the coarser interval only cuts
-    the lines above its Nyquist frequency, and the discretization study compares the same
+    7-smooth whole number of seconds ≥ ``duration`` (the FFT-length rule of the synthesis
+    grid, applied to whole seconds). It is then also the FFT period of every Δt_w that
+    divides 1 s (0.01, 0.02, 0.05, 0.1, 0.2 s …), so runs that differ only in Δt_w share
+    their frequency lines (Δn = 1/period) and phases: the coarser interval only cuts the
+    lines above its Nyquist frequency, and the discretization study compares the same
     turbulence."""
-    period = max(2, math.ceil(duration))
-    while period % 2 or not _seven_smooth(period):
-        period += 1
-    return float(period)
-
-
-def _seven_smooth(m: int) -> bool:
-    for p in (2, 3, 5, 7):
-        while m % p == 0:
-            m //= p
-    return m == 1
+    return float(SynthesisGrid.of(1.0, math.ceil(duration)).fft_len)
 
 
 def _wind(s: Scenario, bridge: Bridge, flat: dict[str, float], duration: float) -> dict:
