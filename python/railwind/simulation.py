@@ -89,17 +89,9 @@ class Result:
         with h5py.File(out / "timeseries.h5", "w") as h5:
             h5.attrs["status"] = self.status
             h5.attrs["window_start"], h5.attrs["window_end"] = self.window
-            t = h5.create_dataset("time", data=self.channels["time"])
-            t.attrs["units"] = "s"
-            t.make_scale("time")
-            for name, values in self.channels.items():
-                if name == "time":
-                    continue
-                d = h5.create_dataset(name, data=values)
-                d.attrs["units"] = self.units.get(name, "")
-                d.dims[0].attach_scale(t)
+            _write_series(h5, self.channels, self.units)
             if self.loads:
-                _write_loads(h5.create_group("car_loads"), self.loads)
+                _write_series(h5.create_group("car_loads"), self.loads, LOAD_UNITS)
         if self.scenario.output.figures if figures is None else figures:
             from railwind.plotting import run_figures
 
@@ -210,15 +202,16 @@ def _leading_car_loads(arrays, dt_w: float) -> dict[str, NDArray[np.float64]]:
     return out | dict(zip(LOAD_UNITS, rows, strict=False))
 
 
-def _write_loads(group, loads: dict[str, NDArray[np.float64]]) -> None:
-    """The car loads into an HDF5 group, each with its unit and the ``time`` scale."""
-    t = group.create_dataset("time", data=loads["time"])
+def _write_series(group, series: dict[str, NDArray[np.float64]], units: dict[str, str]) -> None:
+    """Time series into an HDF5 group (or file): ``time`` (s) as the dimension scale, every
+    other array with its unit attached to it."""
+    t = group.create_dataset("time", data=series["time"])
     t.attrs["units"] = "s"
     t.make_scale("time")
-    for name, values in loads.items():
+    for name, values in series.items():
         if name != "time":
             d = group.create_dataset(name, data=values)
-            d.attrs["units"] = LOAD_UNITS[name]
+            d.attrs["units"] = units.get(name, "")
             d.dims[0].attach_scale(t)
 
 
