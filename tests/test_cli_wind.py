@@ -40,11 +40,42 @@ def test_wind_csv_holds_the_scfs_of_the_api(wind_out):
     assert header[0] == "n [Hz]"
     column = header.index("J_u2 [1]")
     n = data[::40, 0]
+    # the co-spectrum quadrature takes its node count from the highest frequency of the call,
+    # so the grids agree to its convergence (1e-6), not to round-off
     np.testing.assert_allclose(
-        data[::40, column], w.scf("u", n, U=25.0, V=60.0, z=20.0, L=25.0), rtol=1e-10
+        data[::40, column], w.scf("u", n, U=25.0, V=60.0, z=20.0, L=25.0), rtol=0, atol=1e-6
     )
+    for form in ("cospectrum", "magnitude", "polynomial", "ground"):
+        column = header.index(f"J_u2_{form} [1]")
+        np.testing.assert_allclose(
+            data[::40, column],
+            w.scf("u", n, U=25.0, V=60.0, z=20.0, L=25.0, form=form, x_max=30.0),
+            rtol=0,
+            atol=1e-6,
+        )
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["alpha0_u"] == pytest.approx(0.306, abs=0.01)
+    assert summary["case"]["form"] == "cospectrum"
+    assert summary["alpha0_u"] == pytest.approx(3.609, abs=0.005)  # fitted to the J² (§6.2)
+    assert summary["alpha0_u_magnitude"] == pytest.approx(0.306, abs=0.01)
+
+
+@pytest.mark.parametrize(
+    ("form", "message"),
+    [
+        ("exact", "--form: form 'exact' was renamed: use 'magnitude'"),
+        ("cubic", "--form: unknown form 'cubic'"),
+    ],
+)
+def test_wind_command_rejects_an_old_or_unknown_form_naming_the_option(tmp_path, form, message):
+    done = subprocess.run(
+        [sys.executable, "-m", "railwind", "wind", "--form", form, "--out", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 2
+    lines = [line for line in (done.stdout + done.stderr).splitlines() if line.strip()]
+    assert len(lines) == 1 and message in lines[0]
 
 
 def test_wind_command_rejects_a_bad_case_with_the_argument_named(tmp_path):

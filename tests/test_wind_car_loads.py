@@ -64,3 +64,21 @@ def test_bad_car_load_input_is_rejected_by_name():
         w.car_wind_loads(**{**CASE, "V": -1.0})
     with pytest.raises(ConfigError, match="axes"):
         w.car_wind_loads(**CASE, axes="stability")
+
+
+def test_form_and_fit_reach_the_load_spectra():
+    args = dict(U=25.0, V=60.0, z=20.0, dt_w=0.05, duration=60.0, seed=1)
+    default = w.car_load_processes(**args)
+    n = default["n"][::97]
+    for form, fit in [("magnitude", "cospectrum"), ("exponential", "magnitude")]:
+        other = w.car_load_processes(**args, form=form, fit=fit)
+        ratio = np.interp(n, other["n"], other["psd_u"]) / np.interp(
+            n, default["n"], default["psd_u"]
+        )
+        expected = w.scf("u", n, U=25.0, V=60.0, z=20.0, form=form, fit=fit) / w.scf(
+            "u", n, U=25.0, V=60.0, z=20.0
+        )
+        np.testing.assert_allclose(ratio, expected, rtol=0.02)
+        assert expected.max() > 2.0  # the forms differ far beyond the interpolation error
+    with pytest.raises(ConfigError, match="form 'exact' was renamed"):
+        w.car_wind_loads(**CASE, form="exact")

@@ -5,10 +5,13 @@ import pytest
 from scipy import integrate
 
 import railwind.wind as w
+from railwind import ConfigError
+from railwind.wind.scf import triangle_quadrature
 
 from conftest import BASE
 
 L = 25.0
+N_TABLE = np.array([0.1, 0.5, 1, 2, 5, 10, 20, 30])
 
 
 def brute_force_scf(coherence, L):
@@ -23,76 +26,185 @@ def test_exponential_closed_form_matches_brute_force(a):
     )
 
 
-def test_polynomial_closed_form_matches_brute_force():
-    poly = w.fit_polynomial("u", U=25.0, V=60.0, z=20.0, x_max=20.0)
+@pytest.mark.parametrize("fit", ["cospectrum", "magnitude"])
+def test_polynomial_closed_form_matches_brute_force(fit):
+    poly = w.fit_polynomial("u", U=25.0, V=60.0, z=20.0, x_max=20.0, fit=fit)
     for n in (0.3, 2.0, 15.0):
         # the closed form integrates the polynomial itself, before any clamping
         raw = lambda d: np.polynomial.polynomial.polyval(n * d / 25.0, poly.coefficients)  # noqa: B023, E731
         expected = brute_force_scf(raw, L)
-        got = float(w.scf("u", n, **BASE, form="polynomial", x_max=20.0))
-        assert got == pytest.approx(expected, abs=1e-6)
+        got = float(w.scf("u", n, **BASE, form="polynomial", fit=fit, x_max=20.0))
+        assert got == pytest.approx(np.clip(expected, 0.0, 1.0), abs=1e-6)
 
 
-def test_exact_scfs_match_the_reference_table():
-    n = np.array([0.1, 0.5, 1, 2, 5, 10, 20, 30])
+def test_magnitude_scfs_match_the_reference_table():
     # physics §7.3 [computed], L = 25 m
+    mag = dict(BASE, L=L, form="magnitude")
     np.testing.assert_allclose(
-        w.scf("u", n, **BASE, L=L),
+        w.scf("u", N_TABLE, **mag),
         [0.991, 0.954, 0.904, 0.814, 0.627, 0.479, 0.361, 0.306],
         atol=0.01,
     )
     np.testing.assert_allclose(
-        w.scf("w", n[:6], **BASE, L=L), [0.962, 0.900, 0.836, 0.732, 0.541, 0.401], atol=0.01
+        w.scf("w", N_TABLE, **mag),
+        [0.962, 0.900, 0.836, 0.732, 0.541, 0.401, 0.302, 0.261],
+        atol=0.01,
     )
     np.testing.assert_allclose(
-        w.scf("u", n[:6], **BASE, L=L, form="ground"),
-        [0.802, 0.413, 0.245, 0.133, 0.056, 0.028],
+        w.scf("u", N_TABLE, **BASE, L=L, form="ground"),
+        [0.802, 0.413, 0.245, 0.133, 0.056, 0.028, 0.014, 0.009],
         atol=0.005,
     )
 
 
-def test_exact_scf_quadrature_is_converged():
+def test_cospectrum_scfs_are_the_default_and_match_the_reference_table():
+    # physics §7.3 [computed], L = 25 m: Simpson's rule on 2001 separations, 8e4 n' cells
+    u = [0.9864, 0.8514, 0.5758, 0.1537, 0.0328, 0.0130, 0.0055, 0.0034]
+    v = [0.9580, 0.8204, 0.5844, 0.2098, 0.0394, 0.0126, 0.0043, 0.0024]
+    np.testing.assert_allclose(w.scf("u", N_TABLE, **BASE, L=L), u, atol=5e-4)
+    np.testing.assert_allclose(w.scf("w", N_TABLE, **BASE, L=L), v, atol=5e-4)
+    np.testing.assert_array_equal(
+        w.scf("u", N_TABLE, **BASE), w.scf("u", N_TABLE, **BASE, form="cospectrum")
+    )
+
+
+def test_magnitude_scf_quadrature_is_converged():
     n = np.array([0.5, 5.0, 30.0])
-    coarse = w.scf("u", n, **BASE, nodes=24)
-    fine = w.scf("u", n, **BASE, nodes=96)
+    coarse = w.scf("u", n, **BASE, form="magnitude", nodes=24)
+    fine = w.scf("u", n, **BASE, form="magnitude", nodes=96)
     np.testing.assert_allclose(coarse, fine, atol=1e-4)
 
 
-def test_cospectrum_scf_matches_the_reference_values():
-    # physics §6.6: with the convective phase, 0.576 / 0.154 / 0.033 at 1 / 2 / 5 Hz
-    got = w.scf("u", np.array([1.0, 2.0, 5.0]), **BASE, form="exact_cospectrum")
-    np.testing.assert_allclose(got, [0.576, 0.154, 0.033], atol=0.01)
+@pytest.mark.parametrize("V", [40.0, 80.0])
+def test_cospectrum_scf_quadrature_is_converged_in_separation_and_ground_frequency(V):
+    # The integrand oscillates as cos(2πnΔ/V), up to 19 periods over the car at 30 Hz, V = 40.
+    flow = dict(U=25.0, V=V, z=20.0)
+    n = np.array([0.5, 5.0, 30.0])
+    default = w.scf("u", n, **flow)
+    nodes = max(48, int(12 * n.max() * L / V) + 1)  # the default rule of scf
+    np.testing.assert_allclose(w.scf("u", n, **flow, nodes=4 * nodes), default, rtol=0, atol=1e-6)
+    # the n' grid of the moving-frame integrals, four times finer
+    delta, weights = triangle_quadrature(L, nodes)
+    s_m, s_ab = w.running_cross_spectrum("u", n, delta, **flow, cells=80_000)
+    np.testing.assert_allclose((s_ab.real / s_m[:, None]) @ weights, default, rtol=0, atol=1e-6)
 
 
-@pytest.mark.parametrize(
-    ("U", "V", "expected"),
-    [
-        (25, 40, (0.895, 0.647)),
-        (25, 50, (0.932, 0.746)),
-        (25, 70, (0.967, 0.861)),
-        (25, 80, (0.976, 0.894)),
-        (20, 60, (0.964, 0.850)),
-        (22.5, 60, (0.959, 0.832)),
-        (27.5, 60, (0.948, 0.797)),
-        (30, 60, (0.943, 0.781)),
-    ],
-)
-def test_scfs_approach_one_as_v_rises_and_fall_as_u_rises(U, V, expected):
-    got = w.scf("u", np.array([0.5, 2.0]), U=U, V=V, z=20.0, L=L)
-    np.testing.assert_allclose(got, expected, atol=0.01)
+@pytest.mark.parametrize("component", ["u", "w"])
+def test_cospectrum_scf_matches_simpsons_rule_on_the_cross_spectrum(component):
+    # (2/L²) ∫_0^L (L − Δ) Re S_AB(n, Δ)/S_M(n) dΔ, composite Simpson on 2001 separations
+    delta = np.linspace(0.0, L, 2001)
+    s_m, s_ab = w.running_cross_spectrum(component, N_TABLE, delta, **BASE)
+    co = s_ab.real / s_m[:, None]
+    expected = 2.0 / L**2 * integrate.simpson((L - delta) * co, x=delta, axis=1)
+    np.testing.assert_allclose(w.scf(component, N_TABLE, **BASE), expected, rtol=0, atol=1e-4)
+
+
+@pytest.mark.parametrize("V", [40.0, 60.0, 80.0])
+def test_cospectrum_scf_lies_between_zero_and_the_magnitude_scf(V):
+    n = np.geomspace(0.01, 50.0, 80)
+    flow = dict(U=25.0, V=V, z=20.0)
+    for component in ("u", "w"):
+        co = w.scf(component, n, **flow)
+        mag = w.scf(component, n, **flow, form="magnitude")
+        assert np.all(co >= -1e-9)
+        assert np.all(co <= mag + 1e-9)
+
+
+def test_cospectrum_scf_matches_the_simulated_one_of_a_sampled_ground_field():
+    # A ground field sampled at points moving with the car (U = 25, V = 60, z = 20, L = 25)
+    # gave J_u² = 0.91 / 0.73 / 0.38 / 0.085 in these bands: the band's force spectrum over the
+    # band's S_uM, i.e. the S_uM-weighted band mean of J². The magnitude form misses them all.
+    measured = {(0.2, 0.5): 0.91, (0.5, 1.0): 0.73, (1.0, 2.0): 0.38, (2.0, 4.0): 0.085}
+    for (lo, hi), value in measured.items():
+        n = np.linspace(lo, hi, 61)
+        s = w.running_spectrum("u", n, **BASE)
+        co = float(np.mean(s * w.scf("u", n, **BASE)) / np.mean(s))
+        mag = float(np.mean(s * w.scf("u", n, **BASE, form="magnitude")) / np.mean(s))
+        assert co == pytest.approx(value, abs=0.03), (lo, hi)
+        assert abs(mag - value) > 0.05, (lo, hi)
+
+
+def test_cospectrum_scf_matches_the_convective_phase_values():
+    # physics §6.6: with the phase, 0.576 / 0.154 / 0.033 at 1 / 2 / 5 Hz
+    got = w.scf("u", np.array([1.0, 2.0, 5.0]), **BASE)
+    np.testing.assert_allclose(got, [0.576, 0.154, 0.033], atol=0.001)
+
+
+# physics §7.3 [computed], J_u² at 0.5 / 2 Hz: magnitude, co-spectrum
+TRENDS = [
+    (25, 40, (0.895, 0.647), (0.7319, 0.1088)),
+    (25, 50, (0.932, 0.746), (0.8025, 0.1173)),
+    (25, 70, (0.967, 0.861), (0.8855, 0.2147)),
+    (25, 80, (0.976, 0.894), (0.9098, 0.2876)),
+    (20, 60, (0.964, 0.850), (0.8530, 0.1272)),
+    (22.5, 60, (0.959, 0.832), (0.8521, 0.1405)),
+    (27.5, 60, (0.948, 0.797), (0.8509, 0.1668)),
+    (30, 60, (0.943, 0.781), (0.8506, 0.1797)),
+]
+
+
+@pytest.mark.parametrize(("U", "V", "magnitude", "cospectrum"), TRENDS)
+def test_scfs_match_the_trend_tables(U, V, magnitude, cospectrum):
+    n = np.array([0.5, 2.0])
+    flow = dict(U=U, V=V, z=20.0, L=L)
+    np.testing.assert_allclose(w.scf("u", n, **flow, form="magnitude"), magnitude, atol=0.01)
+    np.testing.assert_allclose(w.scf("u", n, **flow), cospectrum, atol=5e-4)
 
 
 def test_scfs_fall_with_frequency():
     n = np.geomspace(0.05, 30, 40)
     for component in ("u", "w"):
-        assert np.all(np.diff(w.scf(component, n, **BASE)) < 0)
+        for form in ("cospectrum", "magnitude"):
+            assert np.all(np.diff(w.scf(component, n, **BASE, form=form)) < 0)
 
 
-def test_fitted_forms_stay_close_to_the_exact_scf():
+def test_fitted_to_the_magnitude_forms_stay_close_to_the_magnitude_scf():
     n = np.linspace(0.1, 10, 25)
-    exact = w.scf("u", n, **BASE)
-    assert np.max(np.abs(w.scf("u", n, **BASE, form="polynomial") - exact)) < 0.02
-    assert np.max(np.abs(w.scf("u", n, **BASE, form="exponential") - exact)) < 0.05
+    magnitude = w.scf("u", n, **BASE, form="magnitude")
+    fit = dict(BASE, fit="magnitude")
+    assert np.max(np.abs(w.scf("u", n, **fit, form="polynomial") - magnitude)) < 0.02
+    assert np.max(np.abs(w.scf("u", n, **fit, form="exponential") - magnitude)) < 0.05
+
+
+@pytest.mark.parametrize("component", ["u", "w"])
+def test_polynomial_fitted_to_the_cospectrum_scf_matches_it(component):
+    # over y = nL/U ≤ 10 (10 Hz, the Nyquist frequency of Δt_w = 0.05 s): 0.016 (u), 0.023 (w)
+    poly = w.fit_polynomial(component, **BASE, x_max=10.0)
+    assert poly.fit == "cospectrum" and poly.max_error < 0.03
+    n = np.linspace(0.0, 10.0, 401)
+    got = w.scf(component, n, **BASE, form="polynomial", x_max=10.0)
+    assert np.max(np.abs(got - w.scf(component, n, **BASE))) < 0.03
+
+
+@pytest.mark.parametrize("component", ["u", "w"])
+def test_exponential_fitted_to_the_cospectrum_scf_is_its_least_squares_fit(component):
+    # One parameter cannot follow the co-spectrum J² (flat, then a fall faster than 2/A): the
+    # best exponential misses it by up to 0.26 (u) and 0.22 (w) over y = nL/U in [0.1, 10].
+    y = np.linspace(0.1, 10.0, 200)
+    target = w.scf(component, y * BASE["U"] / L, **BASE)
+    alpha0 = w.fit_alpha0(component, **BASE)
+
+    def residual(a):
+        return float(np.sum((w.scf_exponential(a * y) - target) ** 2))
+
+    assert residual(alpha0) < min(residual(0.99 * alpha0), residual(1.01 * alpha0))
+    got = w.scf(component, y * BASE["U"] / L, **BASE, form="exponential")
+    np.testing.assert_allclose(got, w.scf_exponential(alpha0 * y), rtol=1e-12)
+    error = np.max(np.abs(got - target))
+    assert error < 0.27
+    # far closer than the exponential fitted to the magnitude coherence
+    paper = w.scf(component, y * BASE["U"] / L, **BASE, form="exponential", fit="magnitude")
+    assert np.max(np.abs(paper - target)) > 2 * error
+
+
+@pytest.mark.parametrize(
+    ("old", "new"), [("exact", "magnitude"), ("exact_cospectrum", "cospectrum")]
+)
+def test_old_scf_form_names_are_rejected_naming_the_replacement(old, new):
+    with pytest.raises(ConfigError, match=f"form '{old}' was renamed: use '{new}'"):
+        w.scf("u", 1.0, **BASE, form=old)
+    with pytest.raises(ConfigError, match="unknown form 'cubic'"):
+        w.scf("u", 1.0, **BASE, form="cubic")
 
 
 def test_side_force_variance_without_scf_matches_the_quasi_steady_estimate():

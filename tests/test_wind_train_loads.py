@@ -120,3 +120,12 @@ def test_train_loads_are_the_quasi_steady_combination_of_each_cars_processes():
 def test_bad_train_input_is_rejected_by_name(cars, spacing, needle):
     with pytest.raises(ConfigError, match=needle):
         w.train_wind_loads(cars=cars, spacing=spacing, duration=60.0, **CASE)
+
+
+def test_ground_form_takes_the_davenport_coherence_between_the_cars():
+    n, x = np.array([0.2, 1.0, 4.0]), w.car_centres(3, 25.0)
+    coh = w.train_coherence("u", n, x, form="ground", **FLOW)
+    gaps = np.abs(x[:, None] - x[None, :])
+    np.testing.assert_allclose(coh, np.exp(-7.0 * n[:, None, None] * gaps / BASE["U"]))
+    loads = w.train_load_processes(cars=2, spacing=25.0, duration=60.0, form="ground", **CASE)
+    assert loads["u"].shape == (2, 1200)

@@ -1,7 +1,7 @@
 """The ``railwind`` command line. Each subcommand parses its options, calls the Python API and
 prints or writes what it returns; no physics here.
 
-    railwind wind [--U 25 --V 60 --z 20 --L 25] [--out DIR]
+    railwind wind [--U 25 --V 60 --z 20 --L 25] [--form cospectrum] [--out DIR]
     railwind contact [--wheel s1002|lma|FILE] [--rail uic60|60n|FILE] [--out DIR]
     railwind run [CONFIG] [--out DIR] [--seed N] [--set key=value ...]
     railwind study NAME [--seeds N] [--workers N] [--scheduler ADDR] [--out DIR]
@@ -58,6 +58,13 @@ def wind(
     L: Annotated[float, typer.Option("--L", help="car length for the SCFs, m")] = 25.0,
     terrain: Annotated[str, typer.Option(help="terrain category A-D (JTG/T 3360-01-2018)")] = "B",
     C: Annotated[float, typer.Option("--C", help="Davenport decay constant of u and w")] = 7.0,
+    form: Annotated[
+        str,
+        typer.Option(
+            help="SCF form of the force spectra: cospectrum (Re S_AB/S_M), magnitude "
+            "(|S_AB|/S_M), exponential, polynomial (fitted to the co-spectrum J²) or ground"
+        ),
+    ] = "cospectrum",
     out: Annotated[Path, typer.Option(help="output folder")] = Path("railwind-out/wind"),
 ) -> None:
     """Wind analysis of one case: running-vehicle spectra, coherence, SCFs and force spectra.
@@ -66,11 +73,18 @@ def wind(
     paper's Fig. 6), ``spectra.png`` and ``coherence.png``.
     """
     from railwind import plotting
+    from railwind.wind.coherence import check_form
     from railwind.wind.report import TABLE_FREQUENCIES, WindCase, analyse
+    from railwind.wind.scf import SCF_FORMS
 
+    try:
+        check_form(form, SCF_FORMS)
+    except RailwindError as error:
+        console.print(f"[red]error:[/red] --form: {error}", soft_wrap=True)
+        raise typer.Exit(2) from None
     out = _writable(out)
     try:
-        case = WindCase(U=U, V=V, z=z, L=L, terrain=terrain, C=C)
+        case = WindCase(U=U, V=V, z=z, L=L, terrain=terrain, C=C, form=form)
         report = analyse(case)
         table = analyse(case, np.array(TABLE_FREQUENCIES))
     except RailwindError as error:
@@ -90,6 +104,8 @@ def wind(
 
 
 def _print_wind_table(report) -> None:
+    from railwind.wind.report import COMPARED_SCFS
+
     c, case = report.columns, report.case
     s = report.scalars
     title = (
@@ -103,16 +119,20 @@ def _print_wind_table(report) -> None:
         ("S_uM", "S_uM"),
         ("S_w", "S_w"),
         ("S_wM", "S_wM"),
-        ("J_u2", "J_u²"),
-        ("J_w2", "J_w²"),
-        ("J_u2_ground", "J² ground"),
+        ("J_u2", f"J_u² {case.form}"),
+        ("J_w2", f"J_w² {case.form}"),
     ]
+    columns += [(f"J_u2_{form}", f"J_u² {form}") for form in COMPARED_SCFS if form != case.form]
     for _, label in columns:
         table.add_column(label, justify="right")
     for i in range(c["n"].size):
         table.add_row(*(f"{c[key][i]:.4g}" for key, _ in columns))
     console.print(table)
-    console.print(f"α0: u {s['alpha0_u']:.3f}, w {s['alpha0_w']:.3f}; spectra in m²/s³")
+    console.print(
+        f"α0 fitted to the co-spectrum J²: u {s['alpha0_u']:.3f}, w {s['alpha0_w']:.3f}; "
+        f"to the magnitude coherence: u {s['alpha0_u_magnitude']:.3f}, "
+        f"w {s['alpha0_w_magnitude']:.3f}; spectra in m²/s³"
+    )
 
 
 @app.command()

@@ -23,10 +23,13 @@ def _save(fig, path: Path) -> Path:
 
 def scf_figure(report: WindReport, path: Path) -> Path:
     """The SCFs against frequency, like the paper's Fig. 6."""
-    c = report.columns
+    c, form = report.columns, report.case.form
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.semilogx(c["n"], c["J_u2"], "C0-", label=r"$J_u^2$ exact")
-    ax.semilogx(c["n"], c["J_w2"], "C1-", label=r"$J_w^2$ exact")
+    ax.semilogx(c["n"], c["J_u2"], "C0-", label=rf"$J_u^2$ {form}")
+    ax.semilogx(c["n"], c["J_w2"], "C1-", label=rf"$J_w^2$ {form}")
+    if form != "magnitude":
+        ax.semilogx(c["n"], c["J_u2_magnitude"], "C0-.", label=r"$J_u^2$ magnitude")
+        ax.semilogx(c["n"], c["J_w2_magnitude"], "C1-.", label=r"$J_w^2$ magnitude")
     ax.semilogx(c["n"], c["J_u2_polynomial"], "C0--", label=r"$J_u^2$ polynomial")
     ax.semilogx(c["n"], c["J_w2_polynomial"], "C1--", label=r"$J_w^2$ polynomial")
     ax.semilogx(c["n"], c["J_u2_ground"], "k:", label="fixed-point Davenport")
@@ -66,14 +69,18 @@ def coherence_figure(report: WindReport, path: Path) -> Path:
     curves = coherence_curves(report.case, x)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for comp, colour in (("u", "C0"), ("w", "C1")):
-        ax.plot(x, curves[f"{comp}_exact"], colour + "-", label=f"Coh$_{{{comp}M}}$ exact")
-        ax.plot(x, curves[f"{comp}_polynomial"], colour + "--", label="8th-order polynomial")
-        ax.plot(x, curves[f"{comp}_exponential"], colour + ":", label=r"exp($-\alpha_0 x$)")
+        ax.plot(
+            x, curves[f"{comp}_cospectrum"], colour + "-", label=f"Coh$_{{{comp}M}}$ cospectrum"
+        )
+        ax.plot(x, curves[f"{comp}_magnitude"], colour + "-.", label="magnitude")
+        # the fitted forms are the equivalent coherences of the co-spectrum J²
+        ax.plot(x, curves[f"{comp}_polynomial"], colour + "--", label="polynomial, J² fit")
+        ax.plot(x, curves[f"{comp}_exponential"], colour + ":", label=r"exp($-\alpha_0 x$), J² fit")
     ax.plot(x, curves["ground"], "k-", lw=0.8, label="ground Davenport")
     ax.set(
         xlabel=r"$x = n\Delta/U$",
         ylabel="coherence",
-        ylim=(0, 1.02),
+        ylim=(-1.0, 1.02),  # the co-spectrum coherence goes negative
         title=f"running-vehicle coherence, Δ = L/3 = {report.case.L / 3:.2f} m",
     )
     ax.grid(True, alpha=0.3)

@@ -82,7 +82,8 @@ def car_force_spectra(
     z: float,
     car: CarAerodynamics | None = None,
     scf: bool = True,
-    form: str = "exact",
+    form: str = "cospectrum",
+    fit: str = "cospectrum",
     axes: str = "wind",
     admittance: ArrayLike | None = None,
     terrain: str = "B",
@@ -106,7 +107,7 @@ def car_force_spectra(
         flow = dict(U=U, V=V, z=z, terrain=terrain, C=decay[comp])
         parts[f"S_{comp}M"] = running_spectrum(comp, n_arr, **flow)
         parts[f"J_{comp}2"] = (
-            spanwise_correlation(comp, n_arr, L=car.length, form=form, **flow)
+            spanwise_correlation(comp, n_arr, L=car.length, form=form, fit=fit, **flow)
             if scf
             else np.ones_like(n_arr)
         )

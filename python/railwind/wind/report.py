@@ -11,18 +11,25 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from railwind.wind.coherence import fit_alpha0, fit_polynomial, running_coherence
+from railwind.wind.coherence import check_form, fit_alpha0, fit_polynomial, running_coherence
 from railwind.wind.forces import CarAerodynamics, car_force_spectra
-from railwind.wind.scf import scf
+from railwind.wind.scf import SCF_FORMS, scf
 from railwind.wind.spectra import DEFAULT_DECAY, friction_velocity, ground_spectrum
 
 #: Frequencies of the printed table, Hz (those of the specification's reference tables).
 TABLE_FREQUENCIES = (0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0)
 
+#: The SCF forms compared in every report, beside the one of the force spectra.
+COMPARED_SCFS = ("cospectrum", "magnitude", "polynomial", "ground")
+
+#: The coherence forms drawn against x = nΔ/U.
+COMPARED_COHERENCES = ("cospectrum", "magnitude", "exponential", "polynomial")
+
 
 @dataclass(frozen=True)
 class WindCase:
-    """One wind case: mean wind ``U`` at height ``z``, vehicle speed ``V``, car length ``L``."""
+    """One wind case: mean wind ``U`` at height ``z``, vehicle speed ``V``, car length ``L``;
+    ``form``: the SCF form of the force spectra (:func:`railwind.wind.scf.scf`)."""
 
     U: float = 25.0
     V: float = 60.0
@@ -30,6 +37,10 @@ class WindCase:
     L: float = 25.0
     terrain: str = "B"
     C: float = DEFAULT_DECAY
+    form: str = "cospectrum"
+
+    def __post_init__(self) -> None:
+        check_form(self.form, SCF_FORMS)
 
     @property
     def flow(self) -> dict:
@@ -60,7 +71,12 @@ class WindReport:
 
 
 def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
-    """Computes the spectra, coherences, SCFs and force spectra of ``case`` on ``n`` (Hz)."""
+    """Computes the spectra, coherences, SCFs and force spectra of ``case`` on ``n`` (Hz).
+
+    ``J_u2``, ``J_w2`` are the SCFs of ``case.form``, the ones in the force spectra;
+    ``J_u2_<form>`` those of every form of :data:`COMPARED_SCFS`. The fitted forms are fitted to
+    the co-spectrum SCF (``alpha0_u``, ``polynomial_max_error_u``), and ``alpha0_u_magnitude``
+    is the paper's fit to the magnitude coherence."""
     n = np.geomspace(0.005, 30.0, 160) if n is None else np.asarray(n, dtype=np.float64)
     report = WindReport(case)
     report.add("n", n, "Hz")
@@ -69,7 +85,7 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
         report.add(f"S_{comp}", ground_spectrum(comp, n, **ground), "m2/s3")
     car = CarAerodynamics(length=case.L)
     with_scf = car_force_spectra(
-        n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C
+        n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C, form=case.form
     )
     without = car_force_spectra(
         n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C, scf=False
@@ -78,31 +94,33 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
         report.add(f"S_{comp}M", with_scf[f"S_{comp}M"], "m2/s3")
     for comp in ("u", "w"):
         report.add(f"J_{comp}2", with_scf[f"J_{comp}2"], "1")
-        report.add(
-            f"J_{comp}2_polynomial", scf(comp, n, L=case.L, form="polynomial", **case.flow), "1"
-        )
-        report.add(f"J_{comp}2_ground", scf(comp, n, L=case.L, form="ground", **case.flow), "1")
+        for form in COMPARED_SCFS:
+            j2 = scf(comp, n, L=case.L, form=form, **case.flow)
+            report.add(f"J_{comp}2_{form}", j2, "1")
     for name, unit in (("side", "N2/Hz"), ("lift", "N2/Hz"), ("roll", "N2m2/Hz")):
         report.add(f"S_{name}_scf", with_scf[name], unit)
         report.add(f"S_{name}_no_scf", without[name], unit)
     report.scalars["u_star"] = friction_velocity(case.U, case.z, terrain=case.terrain)
     report.scalars["V_r"] = case.V / case.U
     for comp in ("u", "w"):
-        report.scalars[f"alpha0_{comp}"] = fit_alpha0(comp, dx_ref=case.L / 2, **case.flow)
-        poly = fit_polynomial(
-            comp, x_max=float(n.max()) * case.L / case.U, dx_ref=case.L / 3, **case.flow
-        )
-        report.scalars[f"polynomial_max_error_{comp}"] = poly.max_error
+        for fit, suffix in (("cospectrum", ""), ("magnitude", "_magnitude")):
+            a0 = fit_alpha0(comp, fit=fit, L=case.L, **case.flow)
+            poly = fit_polynomial(
+                comp, x_max=float(n.max()) * case.L / case.U, fit=fit, L=case.L, **case.flow
+            )
+            report.scalars[f"alpha0_{comp}{suffix}"] = a0
+            report.scalars[f"polynomial_max_error_{comp}{suffix}"] = poly.max_error
     return report
 
 
 def coherence_curves(case: WindCase, x: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
-    """Every form of ``Coh_uM``, ``Coh_wM`` and the ground coherence against x = nΔ/U, Δ = L/3."""
+    """Every form of ``Coh_uM``, ``Coh_wM`` (the fitted ones fitted to the co-spectrum SCF) and
+    the ground coherence against x = nΔ/U, Δ = L/3."""
     dx = case.L / 3.0
     n = x * case.U / dx
     curves = {"ground": np.exp(-case.C * x)}
     for comp in ("u", "w"):
-        for form in ("exact", "exponential", "polynomial"):
+        for form in COMPARED_COHERENCES:
             curves[f"{comp}_{form}"] = running_coherence(
                 comp, n, dx, form=form, L=case.L, x_max=float(x.max()), **case.flow
             )

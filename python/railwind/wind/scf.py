@@ -3,9 +3,11 @@
 ``J²(n) = (1/L²) ∫∫ Coh_M(n, |x1 − x2|) dx1 dx2 = (2/L²) ∫_0^L (L − Δ) Coh_M(n, Δ) dΔ``
 
 is the factor by which the partial correlation of the wind along a car of length ``L`` lowers
-the spectrum of the total force below that of a fully correlated load. It is evaluated by
-Gauss–Legendre quadrature over Δ for the exact coherence, and in closed form for the
-exponential and polynomial forms.
+the spectrum of the total force below that of a fully correlated load. Only the co-spectrum
+``Re S_AB`` enters the force, so the co-spectrum coherence gives the physical J² (the default);
+the magnitude coherence is kept for comparison. Both are evaluated by Gauss–Legendre quadrature
+over Δ, the exponential and polynomial forms in closed form, and the fixed-point Davenport
+coherence of the ground as a reference.
 """
 
 from __future__ import annotations
@@ -16,7 +18,9 @@ from numpy.typing import ArrayLike, NDArray
 from railwind._checks import choice, finite_array, positive
 from railwind.wind.coherence import (
     DEFAULT_CAR_LENGTH,
+    FITS,
     FORMS,
+    check_form,
     exact_coherence,
     fit_alpha0,
     fit_polynomial,
@@ -60,7 +64,8 @@ def scf(
     V: float,
     z: float,
     L: float = DEFAULT_CAR_LENGTH,
-    form: str = "exact",
+    form: str = "cospectrum",
+    fit: str = "cospectrum",
     terrain: str = "B",
     C: float = DEFAULT_DECAY,
     dx_ref: float | None = None,
@@ -71,34 +76,35 @@ def scf(
 ) -> NDArray[np.float64]:
     """SCF ``J_u²(n)`` or ``J_w²(n)`` of a car of length ``L`` (m), dimensionless, shape of ``n``.
 
-    ``form``: ``"exact"`` (default; quadrature of the magnitude coherence), ``"exact_cospectrum"``
-    (with the convective phase), ``"exponential"`` and ``"polynomial"`` (closed forms of the fitted
-    coherences, see :func:`railwind.wind.running_coherence`), or ``"ground"`` (the fixed-point
+    ``form``: ``"cospectrum"`` (default; quadrature of ``Re S_AB/S_M``, the physical SCF),
+    ``"magnitude"`` (quadrature of ``|S_AB|/S_M``, for comparison), ``"exponential"`` and
+    ``"polynomial"`` (closed forms of the fitted coherences; ``fit`` = ``"cospectrum"`` makes
+    them match the co-spectrum SCF, ``"magnitude"`` fits them to the magnitude coherence as
+    the paper did, see :mod:`railwind.wind.coherence`), or ``"ground"`` (the fixed-point
     Davenport coherence, for comparison). ``nodes``: Gauss–Legendre points over Δ.
     """
-    choice("form", form, SCF_FORMS)
+    check_form(form, SCF_FORMS)
+    choice("fit", fit, FITS)
     U, V, z, L, C = (positive(k, v) for k, v in (("U", U), ("V", V), ("z", z), ("L", L), ("C", C)))
     n_arr = finite_array("n", n, non_negative=True)
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     if form == "ground":
         return scf_exponential(C * n_arr * L / U)
+    fitting = dict(fit=fit, L=L, dx_ref=dx_ref, **flow)
     if form == "exponential":
-        a0 = alpha0 if alpha0 is not None else fit_alpha0(component, dx_ref=dx_ref or L / 2, **flow)
+        a0 = alpha0 if alpha0 is not None else fit_alpha0(component, **fitting)
         return scf_exponential(positive("alpha0", a0) * n_arr * L / U)
     if form == "polynomial":
         y = n_arr * L / U
         top = x_max if x_max is not None else float(np.max(y, initial=0.0))
-        poly = fit_polynomial(
-            component, x_max=positive("x_max", top), dx_ref=dx_ref or L / 3, **flow
-        )
+        poly = fit_polynomial(component, x_max=positive("x_max", top), **fitting)
         if np.any(y > poly.x_max * (1 + 1e-9)):
             poly(y)  # raises, naming the range
         return scf_polynomial(poly.coefficients, y)
-    cospectrum = form == "exact_cospectrum"
     # The co-spectrum oscillates as cos(2πnΔ/V): keep several nodes per period.
-    wiggles = float(np.max(n_arr, initial=0.0)) * L / V if cospectrum else 0.0
+    wiggles = float(np.max(n_arr, initial=0.0)) * L / V if form == "cospectrum" else 0.0
     count = nodes or max(48, int(12 * wiggles) + 1)
     delta, weights = triangle_quadrature(L, count)
     flat = n_arr.ravel()
-    coh = exact_coherence(component, flat, delta, cospectrum=cospectrum, **flow)
+    coh = exact_coherence(component, flat, delta, part=form, **flow)
     return (coh @ weights).reshape(n_arr.shape)

@@ -219,7 +219,9 @@ def on_lines(spectrum, lines: NDArray[np.float64], points: int = 240) -> NDArray
     """``spectrum(n)`` on the synthesis ``lines`` (Hz): the spectra are smooth in log-log, so
     they are evaluated on ``points`` log-spaced frequencies and interpolated in log-log."""
     coarse = np.geomspace(lines[0], lines[-1], int(points))
-    return np.exp(np.interp(np.log(lines), np.log(coarse), np.log(spectrum(coarse))))
+    # A fitted SCF clamped to [0, 1] can be exactly 0: floor it so that its log is finite.
+    values = np.maximum(spectrum(coarse), np.finfo(np.float64).tiny)
+    return np.exp(np.interp(np.log(lines), np.log(coarse), np.log(values)))
 
 
 def car_load_processes(
@@ -232,7 +234,8 @@ def car_load_processes(
     seed: int,
     scf: bool = True,
     L: float = 25.0,
-    form: str = "exact",
+    form: str = "cospectrum",
+    fit: str = "cospectrum",
     terrain: str = "B",
     C: float = DEFAULT_DECAY,
     car: int = 0,
@@ -241,10 +244,11 @@ def car_load_processes(
     """The span-averaged turbulence ũ, w̃ (m/s) acting on one car, sampled at ``dt_w`` (§8.2, §9).
 
     Target spectra ``S_uM J_u²`` and ``S_wM J_w²`` (``J² = 1`` when ``scf`` is false), up to the
-    Nyquist frequency ``1/(2 dt_w)``. The runs with and without SCF (and with any ``dt_w`` of the
-    same duration grid) use the same random phases: the streams depend only on ``seed`` and
-    ``car``. Returns ``time`` (s), ``u``, ``w`` (m/s) and the target ``n`` (Hz), ``psd_u``,
-    ``psd_w`` (m²/s³) on the synthesis lines.
+    Nyquist frequency ``1/(2 dt_w)``; ``form`` and ``fit`` choose the running-vehicle coherence
+    of the SCFs (:func:`railwind.wind.scf.scf`). The runs with and without SCF (and with any
+    ``dt_w`` of the same duration grid) use the same random phases: the streams depend only on
+    ``seed`` and ``car``. Returns ``time`` (s), ``u``, ``w`` (m/s) and the target ``n`` (Hz),
+    ``psd_u``, ``psd_w`` (m²/s³) on the synthesis lines.
     """
     grid = SynthesisGrid.of(dt_w, duration)
     lines = grid.frequencies
@@ -254,7 +258,7 @@ def car_load_processes(
 
         def target(n, comp=comp, flow=flow):
             s = running_spectrum(comp, n, **flow)
-            return s * spanwise_correlation(comp, n, L=L, form=form, **flow) if scf else s
+            return s * spanwise_correlation(comp, n, L=L, form=form, fit=fit, **flow) if scf else s
 
         psd = on_lines(target, lines, int(grid_points))
         out[f"psd_{comp}"] = psd

@@ -41,6 +41,9 @@ from railwind.wind.synthesis import (
 #: Most cars in a train; the dense factor per frequency is cheap far beyond this.
 MAX_CARS = 8
 
+#: Frequencies per period of the inter-car convective phase in the coherence table.
+POINTS_PER_PERIOD = 8
+
 
 def car_centres(cars: int, spacing: float) -> NDArray[np.float64]:
     """Positions (m, + forward) of the centres of ``cars`` cars ``spacing`` (m) apart, car 0
@@ -51,12 +54,22 @@ def car_centres(cars: int, spacing: float) -> NDArray[np.float64]:
 
 
 def train_coherence(
-    component: str, n: NDArray[np.float64], x: NDArray[np.float64], **flow
+    component: str,
+    n: NDArray[np.float64],
+    x: NDArray[np.float64],
+    *,
+    form: str = "cospectrum",
+    **flow,
 ) -> NDArray[np.float64]:
     """``Coh_M(n, |x_i − x_j|)`` between the cars at ``x`` (m), shape ``(len(n), P, P)``; the
-    diagonal is exactly 1 (the field requires it; ``Coh_wM`` tends to it only as Δ → 0)."""
+    diagonal is exactly 1 (the field requires it; ``Coh_wM`` tends to it only as Δ → 0).
+    ``form`` as in :func:`railwind.wind.scf.scf`: ``"ground"``, the SCF of a car that sees the
+    fixed-point field, takes the ground Davenport coherence between the cars too."""
     gaps = np.abs(x[:, None] - x[None, :])
-    coh = running_coherence(component, n[:, None, None], gaps[None], **flow)
+    if form == "ground":
+        U, C = positive("U", flow["U"]), positive("C", flow.get("C", DEFAULT_DECAY))
+        return np.exp(-C * n[:, None, None] * gaps[None] / U)
+    coh = running_coherence(component, n[:, None, None], gaps[None], form=form, **flow)
     coh[:, np.arange(x.size), np.arange(x.size)] = 1.0
     return coh
 
@@ -73,7 +86,8 @@ def train_load_processes(
     seed: int,
     scf: bool = True,
     L: float = 25.0,
-    form: str = "exact",
+    form: str = "cospectrum",
+    fit: str = "cospectrum",
     terrain: str = "B",
     C: float = DEFAULT_DECAY,
     coherence_frequencies: int = 40,
@@ -84,24 +98,34 @@ def train_load_processes(
     ``report``: the synthesis report of each component (clipped eigenvalues, if any).
 
     The inter-car coherence is tabulated at ``coherence_frequencies`` log-spaced frequencies
-    and interpolated in between; ``form`` is the running-vehicle coherence used both in the
-    SCFs and between the cars.
+    plus :data:`POINTS_PER_PERIOD` linearly spaced ones per period ``V/Δ`` of the convective
+    phase at the longest distance Δ, and interpolated in between; the field's factor is
+    computed as finely. ``form`` (and ``fit``, for the fitted forms) is the running-vehicle
+    coherence used both in the SCFs and between the cars.
     """
     x = car_centres(cars, spacing)
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
     # The single-car processes give the per-car targets, and are the answer for one car.
     single = car_load_processes(
-        **flow, dt_w=dt_w, duration=duration, seed=seed, scf=scf, L=L, form=form
+        **flow, dt_w=dt_w, duration=duration, seed=seed, scf=scf, L=L, form=form, fit=fit
     )
     out = {"time": single["time"], "x": x, "n": single["n"]}
     out |= {k: single[k] for k in ("psd_u", "psd_w")}
     if x.size == 1:
         return out | {"u": single["u"][None, :], "w": single["w"][None, :]}
     grid = SynthesisGrid.of(dt_w, duration)
-    coh_n = np.geomspace(single["n"][0], single["n"][-1], int(coherence_frequencies))
+    lines = single["n"]
+    # The co-spectrum coherence oscillates as cos(2πnΔ/V): resolve its shortest period.
+    step = V / (POINTS_PER_PERIOD * float(np.ptp(x)))
+    coh_n = np.union1d(
+        np.geomspace(lines[0], lines[-1], int(coherence_frequencies)),
+        np.arange(step, lines[-1], step),
+    )
+    # the factor's node lines are geometric: their spacing at the top must not exceed step
+    nodes = max(64, int(np.log(lines.size) / np.log1p(step / lines[-1])) + 2)
     out["report"] = {}
     for comp in ("u", "w"):
-        coh = train_coherence(comp, coh_n, x, L=L, form=form, **flow)
+        coh = train_coherence(comp, coh_n, x, L=L, form=form, fit=fit, **flow)
         out[comp], out["report"][comp] = synthesize_points(
             single["n"],
             single[f"psd_{comp}"],
@@ -110,6 +134,7 @@ def train_load_processes(
             dt=grid.dt,
             duration=grid.n_steps * grid.dt,
             seed=derive_seed(seed, "train", comp),
+            coarse_frequencies=nodes,
             report=True,
         )
     return out
@@ -128,7 +153,8 @@ def train_wind_loads(
     scf: bool = True,
     car: CarAerodynamics | None = None,
     axes: str = "wind",
-    form: str = "exact",
+    form: str = "cospectrum",
+    fit: str = "cospectrum",
     terrain: str = "B",
     C: float = DEFAULT_DECAY,
     reference_height: float = 0.0,
@@ -145,7 +171,7 @@ def train_wind_loads(
     choice("axes", axes, AXES)
     car = CarAerodynamics() if car is None else car
     common = dict(U=U, V=V, z=z, dt_w=dt_w, duration=duration, seed=seed, scf=scf)
-    common |= dict(form=form, terrain=terrain, C=C)
+    common |= dict(form=form, fit=fit, terrain=terrain, C=C)
     x = car_centres(cars, spacing)
     if x.size == 1:
         one = car_wind_loads(
