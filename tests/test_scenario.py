@@ -102,3 +102,21 @@ def test_unknown_override_and_missing_file_are_errors(tmp_path):
 
 def test_module_example_runs():
     assert doctest.testmod(sc).failed == 0
+
+
+@pytest.mark.parametrize(("old", "new"), [("exact", "'magnitude'"), ("exact_cospectrum", "")])
+def test_old_scf_form_names_are_rejected_naming_the_replacement(tmp_path, old, new):
+    assert (Scenario.default().wind.scf_form, Scenario.default().wind.scf_fit) == (
+        "cospectrum",
+        "cospectrum",
+    )
+    path = tmp_path / "old.toml"
+    path.write_text(f"[wind]\nscf_form = '{old}'\n")
+    with pytest.raises(ConfigError) as error:
+        Scenario.from_toml(path)
+    message = str(error.value)
+    assert f"wind.scf_form = '{old}'" in message
+    assert f"form '{old}' was renamed: use {new}" in message
+    assert "'cospectrum' (Re S_AB/S_M, the default)" in message
+    with pytest.raises(ConfigError, match=re.escape(f"form '{old}' was renamed")):
+        Scenario.default().with_values({"wind.scf_form": old})

@@ -16,6 +16,7 @@ SMALL = {
     "track.approach_after": 5.0,
     "solver.dt": 2e-4,
     "wind.scf_form": "exponential",
+    "wind.scf_fit": "magnitude",  # the paper's SCF: its trends are the ones checked here
     "output.figures": False,
 }
 

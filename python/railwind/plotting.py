@@ -138,6 +138,7 @@ def car_load_spectra_figure(result, path: Path) -> Path:
             car=w.car,
             scf=w.scf,
             form=w.scf_form,
+            fit=w.scf_fit,
             axes=w.axes,
             terrain=w.terrain,
             C=w.decay,

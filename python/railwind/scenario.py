@@ -21,9 +21,17 @@ from pathlib import Path
 from typing import Any, Literal
 
 import tomli_w
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from railwind.errors import ConfigError
+from railwind.wind.coherence import renamed_form_message
 from railwind.wind.forces import CarAerodynamics
 
 
@@ -66,9 +74,30 @@ class WindSection(Section):
         "car_load_model = 'points', - [default, assumed: 16 points realise J²_u within 0.3 % up "
         "to 10 Hz]",
     )
-    scf_form: Literal["exact", "exponential", "polynomial"] = Field(
-        "exact", description="running-vehicle coherence used in the SCFs (§6)"
+    scf_form: Literal["cospectrum", "magnitude", "exponential", "polynomial", "ground"] = Field(
+        "cospectrum",
+        description="running-vehicle coherence used in the SCFs (§6, §7.3): 'cospectrum' = "
+        "Re S_AB/S_M, the part that reaches the total force [derived]; 'magnitude' = "
+        "|S_AB|/S_M, the monotone root-coherence the paper describes, for comparison (it "
+        "overstates J²); 'exponential', 'polynomial' = the paper's fitted forms (see scf_fit); "
+        "'ground' = the fixed-point Davenport coherence, as if the car stood still",
     )
+    scf_fit: Literal["cospectrum", "magnitude"] = Field(
+        "cospectrum",
+        description="what the fitted scf_form ('exponential', 'polynomial') is fitted to: "
+        "'cospectrum' = its J² over the car matches the co-spectrum J² (least squares over "
+        "nL/U); 'magnitude' = the magnitude coherence at Δ = L/2 (α0) or L/3 (polynomial), "
+        "the paper's procedure (§6.5)",
+    )
+
+    @field_validator("scf_form", mode="before")
+    @classmethod
+    def _renamed_form(cls, value: Any) -> Any:
+        message = renamed_form_message(value)
+        if message:
+            raise ValueError(message)
+        return value
+
     dt_w: float = Field(
         0.05, gt=0, description="discrete interval of the wind-load update, s [paper base case]"
     )

@@ -431,6 +431,7 @@ def car_body_loads(
             spacing=s.vehicle.car_spacing,
             scf=w.scf,
             form=w.scf_form,
+            fit=w.scf_fit,
             reference_height=w.moment_reference_height,
             cg_height=flat["carbody.cg_height"],
         )
@@ -440,6 +441,7 @@ def car_body_loads(
             **common,
             scf=w.scf,
             form=w.scf_form,
+            fit=w.scf_fit,
             reference_height=w.moment_reference_height,
             cg_height=flat["carbody.cg_height"],
         )
