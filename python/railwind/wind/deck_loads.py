@@ -76,7 +76,21 @@ def deck_wind_loads(
     common = dict(U=U, z=z, dt=dt_w, duration=duration, terrain=terrain, C=C)
     u = synthesize_field(x, component="u", seed=seed, **common)
     w = synthesize_field(x, component="w", seed=derive_seed(seed, "deck", "w"), **common)
-    out = {"time": dt_w * np.arange(u.shape[1]), "u": u, "w": w}
-    for name, (mean, g_u, g_w) in deck_load_gains(deck, U).items():
-        out[name] = mean + g_u * u + g_w * w
-    return out
+    loads = deck_loads(u, w, U=U, deck=deck)
+    return {"time": dt_w * np.arange(u.shape[1]), "u": u, "w": w, **loads}
+
+
+def deck_loads(
+    u: NDArray[np.float64],
+    w: NDArray[np.float64],
+    *,
+    U: float,
+    deck: DeckAerodynamics | None = None,
+) -> dict[str, NDArray[np.float64]]:
+    """Drag, lift (N/m) and moment (N·m/m) from the turbulence ``u``, ``w`` (m/s, any shape)
+    at the deck nodes: the mean loads plus the linearized buffeting (§10.1)."""
+    deck = DeckAerodynamics() if deck is None else deck
+    return {
+        name: mean + g_u * u + g_w * w
+        for name, (mean, g_u, g_w) in deck_load_gains(deck, U).items()
+    }

@@ -113,12 +113,14 @@ def running_spectrum(
     C: float = DEFAULT_DECAY,
     model: str | None = None,
     cells: int = 20_000,
+    n_high: float = 1e3,
 ) -> NDArray[np.float64]:
     """Spectrum relative to the vehicle running at ``V`` (m/s), ``S_uM`` or ``S_wM`` (eq 1, 6).
 
     ``S_M(n) = 2 ∫ S(n') [K(n − n'; n') + K(n + n'; n')] dn'`` with the Lorentzian kernel
     ``K(m; n') = b/(b² + 4π²m²)``, ``b = C n' V/U`` (physics §5); ``C`` is the Davenport decay
-    of the component. Integrated over n' from 1e-6 to 1e3 Hz on ``cells`` log cells.
+    of the component. Integrated over n' from 1e-6 to ``n_high`` Hz on ``cells`` log cells (a
+    lower ``n_high`` gives the spectrum a moving point sees in a field synthesized up to it).
     Returns m²/s³ in the shape of ``n``.
     """
     model = _model(component, model)
@@ -134,6 +136,7 @@ def running_spectrum(
         z0,
         positive("C", C),
         model,
+        n_high=positive("n_high", n_high),
         cells=int(cells),
         threads=threads(),
     )
