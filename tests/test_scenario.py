@@ -51,8 +51,9 @@ def test_assignments_parse_as_toml_values():
         ("[solver]\ndt = 0.0003\n", "integer multiple"),
         ("[track]\nwavelength_min = 90.0\n", "wavelength_max"),
         ("[run\n", "not valid TOML"),
-        ("[wind]\nload_points = 0\n", "wind.load_points = 0"),
-        ("[wind]\nload_points = 2.5\n", "wind.load_points = 2.5"),
+        ("[wind]\nload_points = 16\n", "wind: load_points was replaced by field_spacing"),
+        ("[wind]\nfield_spacing = 0.0\n", "wind.field_spacing = 0.0"),
+        ("[wind]\nfield_spacing = inf\n", "wind.field_spacing = inf"),
         ("[wind]\ncar_load_model = 'strips'\n", "wind.car_load_model = 'strips'"),
         ("[vehicle]\ncars = 9\n", "vehicle.cars = 9"),
         ("[vehicle]\ncars = 0\n", "vehicle.cars = 0"),
@@ -62,10 +63,7 @@ def test_assignments_parse_as_toml_values():
             "[bridge]\nspans = 1\nspan_length = 20.0\n",
             "wind.car.length = 25.0 m is longer than the bridge",
         ),
-        (
-            "[vehicle]\ncars = 2\n[wind]\ncar_load_model = 'points'\n",
-            "vehicle.cars = 2 needs wind.car_load_model = 'scf'",
-        ),
+        ("[wind]\ncar_load_model = 'points'\n", "'points' was replaced by 'field'"),
     ],
 )
 def test_bad_files_name_the_field(tmp_path, text, needle):

@@ -94,68 +94,106 @@ def test_bad_override_is_reported_by_name(tmp_path):
     assert result.exit_code == 2 and "wind.UU" in result.output
 
 
-# -- car loads at N points along the car (wind.car_load_model = "points") ----------------------
+# -- car loads from one line field (wind.car_load_model = "field") -----------------------------
 
 #: Bands of the car-load spectrum up to the 10 Hz that Δt_w = 0.05 s carries (physics §9).
 BANDS = [(0.2, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 5.0), (5.0, 9.5)]
 
 
-def _band_psd(x, fs):
-    f, p = welch(x - x.mean(), fs=fs, nperseg=1024)
-    return np.array([p[(f > lo) & (f < hi)].mean() for lo, hi in BANDS])
+def _band_psd(x, fs, nperseg=1024):
+    f, p = welch(x - x.mean(), fs=fs, nperseg=nperseg, axis=-1)
+    return np.array([p[..., (f > lo) & (f < hi)].mean(axis=-1) for lo, hi in BANDS]).T
 
 
-def test_point_loads_side_force_spectrum_converges_to_the_scf_mode():
-    flat = VehicleParams.crh3().flat()
-    base = railwind.Scenario.default()
-    scf_side = car_body_loads(base, flat, 1200.0)[0]
-    reference = _band_psd(scf_side, 1.0 / base.wind.dt_w)
-    errors = {}
-    for points in (1, 4, 16):
-        s = base.with_values({"wind.car_load_model": "points", "wind.load_points": points})
-        loads = car_body_loads(s, flat, 1200.0)
-        assert len(loads) == 5
-        assert loads[0].mean() == pytest.approx(scf_side.mean(), rel=0.01)  # same static load
-        errors[points] = np.abs(_band_psd(loads[0], 1.0 / s.wind.dt_w) / reference - 1.0)
-    # one point is the fully correlated load (no SCF): far above the SCF spectrum at 5-10 Hz
-    assert errors[1][-1] > 0.5
-    assert errors[1].max() > errors[4].max() > errors[16].max()
-    assert errors[16].max() < 0.1, errors[16]
+def _field_loads(seed, duration, **flow):
+    samples = w.sample_line_field(dt_w=0.05, duration=duration, seed=seed, **flow)
+    return w.field_car_loads(samples, U=flow["U"])[0]
 
 
-def test_point_loads_give_the_yaw_and_pitch_moments_of_their_coherence():
-    flat = VehicleParams.crh3().flat()
-    s = railwind.Scenario.default().with_values({"wind.car_load_model": "points"})
-    _, _, _, pitch, yaw = car_body_loads(s, flat, 300.0)
-    # target: var M = Σ_n Δn g² S_M(n) (1/N²) Σ_ij x_i x_j Coh_M(n, |x_i − x_j|), u and w
-    x = w.load_points(s.wind.load_points, s.wind.car.length)
+def test_field_loads_have_the_side_force_spectrum_of_the_cospectrum_scf():
+    # 24 field records of 40 s against one SCF record of 2400 s: scatter ≤ 4 % per band
+    flow = dict(U=25.0, V=60.0, z=20.0)
+    scf_side = w.car_wind_loads(dt_w=0.05, duration=2400.0, seed=1, **flow)["side"]
+    reference = _band_psd(scf_side, 20.0, nperseg=256)
+    field = np.array([_field_loads(seed, 40.0, **flow)["side"] for seed in range(24)])
+    measured = _band_psd(field, 20.0, nperseg=256).mean(axis=0)
+    np.testing.assert_allclose(measured / reference, 1.0, atol=0.1)
+    assert field.mean() == pytest.approx(scf_side.mean(), rel=0.01)  # the same static load
+
+
+def test_field_loads_give_the_yaw_and_pitch_moments_of_the_cospectrum():
+    # var M = ∫ g² S_M(n) Σ_ij w_i w_j x_i x_j Coh_M(n, |x_i − x_j|) dn over u and w; 16 records
+    # of 40 s: scatter of the std ≤ 2 %
+    flow = dict(U=25.0, V=60.0, z=20.0)
+    records = [_field_loads(seed, 40.0, **flow) for seed in range(16)]
+    plan = w.CarSampling.plan(V=60.0, dt_w=0.05, L=25.0)
+    x, weights = plan.x, plan.weights
     gaps = np.abs(x[:, None] - x[None, :])
-    n = np.linspace(0.005, 10.0, 1000)
-    flow = dict(U=s.wind.U, V=s.run.speed, z=s.wind.z)
-    gains = w.buffeting_gains(s.wind.car, s.wind.U, "wind")
-    target = {}
-    for name, moment in (("side", yaw), ("lift", pitch)):
+    n = np.linspace(0.02, 40.0, 800)
+    gains = w.buffeting_gains(w.CarAerodynamics(), 25.0, "wind")
+    for name, moment in (("side", "yaw"), ("lift", "pitch")):
         var = 0.0
         for component, gain in zip("uw", gains[name], strict=True):
             coh = w.running_coherence(component, n[:, None, None], gaps[None], L=25.0, **flow)
-            couple = np.einsum("i,nij,j->n", x, coh, x) / x.size**2
+            couple = np.einsum("i,i,nij,j,j->n", weights, x, coh, weights, x)
             var += (
                 gain**2 * np.sum(w.running_spectrum(component, n, **flow) * couple) * (n[1] - n[0])
             )
-        target[name] = var**0.5
-        assert moment.std() == pytest.approx(target[name], rel=0.05), name
-        assert abs(moment.mean()) < 1e-6 * moment.std()  # symmetric points: no mean couple
+        measured = np.sqrt(np.mean([np.var(r[moment]) for r in records]))
+        assert measured == pytest.approx(var**0.5, rel=0.07), moment
+    assert abs(np.sum(weights * x)) < 1e-12  # symmetric points: the mean loads have no couple
 
 
-def test_a_short_crossing_with_point_loads_completes():
-    s = railwind.Scenario.default().with_values(
-        {**SHORT, "wind.car_load_model": "points", "wind.load_points": 8}
-    )
+def test_the_deck_and_the_cars_see_one_field():
+    # a car point passing a deck node at a sample instant sees that node's wind exactly
+    flow = dict(U=25.0, V=60.0, z=20.0)
+    s = w.sample_line_field(dt_w=0.05, duration=10.0, seed=3, x_start=-50.0, deck_x=[10.0], **flow)
+    offsets, passes = s.sampling.x, 0
+    for step in range(s.time.size):
+        hits = np.flatnonzero(np.isclose(-50.0 + 3.0 * step + offsets, 10.0))
+        passes += hits.size
+        for k in hits:
+            assert s.u[0, k, step] == s.deck_u[0, step]
+            assert s.w[0, k, step] == s.deck_w[0, step]
+    assert passes >= 6 and s.deck_u.shape == (1, s.time.size)
+
+
+def test_a_short_crossing_with_field_loads_completes():
+    s = railwind.Scenario.default().with_values({**SHORT, "wind.car_load_model": "field"})
     result = railwind.simulate(s, seed=2)
     assert result.status == "completed", result.summary["detail"]
     ch = result.channels
     assert np.mean(ch["P_w0_left"]) > np.mean(ch["P_w0_right"]) + 5e3  # leeward wheels loaded
     assert 0.0 < result.summary["vehicle"]["carbody_lateral_acc_rms"] < 2.0
+    facts = result.summary["wind_field"]
+    assert facts == {"spacing_m": 0.5, "points": 51, "nodes": facts["nodes"]}
+    assert set(result.loads) == {"time", "side", "lift", "roll", "pitch", "yaw"}
+
+
+def test_a_train_in_the_field_runs_and_each_car_gets_its_wind():
+    s = railwind.Scenario.default().with_values(
+        {**SHORT, "wind.car_load_model": "field", "vehicle.cars": 2}
+    )
+    result = railwind.simulate(s, seed=2)
+    assert result.status == "completed", result.summary["detail"]
+    ch = result.channels
+    for prefix in ("", "car1_"):
+        assert np.mean(ch[f"{prefix}P_w0_left"]) > np.mean(ch[f"{prefix}P_w0_right"]) + 5e3
+
+
+def test_old_point_model_names_are_rejected_naming_the_field():
+    with pytest.raises(railwind.ConfigError, match=r"'points' was replaced by 'field'"):
+        railwind.Scenario.default().with_values({"wind.car_load_model": "points"})
+    with pytest.raises(railwind.ConfigError, match=r"load_points was replaced by field_spacing"):
+        railwind.Scenario.from_dict({"wind": {"load_points": 8}})
+
+
+def test_a_field_spacing_too_coarse_is_rejected_before_the_run():
+    s = railwind.Scenario.default().with_values(
+        {**SHORT, "wind.car_load_model": "field", "wind.field_spacing": 3.0}
+    )
+    with pytest.raises(railwind.ConfigError, match=r"field_spacing = 3 m is too coarse"):
+        railwind.simulate(s)
 
 
 def test_a_pitch_moment_from_the_loads_shifts_weight_between_the_bogies(monkeypatch):

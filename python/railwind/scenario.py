@@ -58,21 +58,22 @@ class WindSection(Section):
         description="spanwise correlation functions on the car loads [paper]; "
         "car_load_model 'scf' only",
     )
-    car_load_model: Literal["scf", "points"] = Field(
+    car_load_model: Literal["scf", "field"] = Field(
         "scf",
         description="car loads: 'scf' = one resultant at the CG from the span-averaged "
-        "turbulence, with or without SCFs (§8.2) [paper]; 'points' = load_points loads along "
-        "the car from a multi-point field with the exact running-vehicle coherence (§7.2, §8.3), "
-        "reduced to the CG with yaw and pitch moments: the physical check of the SCFs "
-        "(scf and scf_form do not apply)",
+        "turbulence, with or without SCFs (§8.2) [paper]; 'field' = one fixed-point field along "
+        "the line, sampled by every car at load points field_spacing apart and by the deck "
+        "nodes (§3, §8.4), reduced to each car's CG with yaw and pitch moments: the physical "
+        "reference of the SCFs. With scf = false each car samples it at its centre alone",
     )
-    load_points: int = Field(
-        16,
-        ge=1,
-        le=200,
-        description="number of load points along the car (segment centres) with "
-        "car_load_model = 'points', - [default, assumed: 16 points realise J²_u within 0.3 % up "
-        "to 10 Hz]",
+    field_spacing: float | None = Field(
+        None,
+        gt=0,
+        allow_inf_nan=False,
+        description="spacing of the load points along a car with car_load_model = 'field', m; "
+        "unset: 0.5 m or the limit min(V·dt_w/2, L/16) if smaller; the one used is "
+        "commensurate with V·dt_w and is reported in the summary [default, assumed: the "
+        "limit keeps the co-spectrum J² within 0.003 up to 1/(2 dt_w)]",
     )
     scf_form: Literal["cospectrum", "magnitude", "exponential", "polynomial", "ground"] = Field(
         "cospectrum",
@@ -116,6 +117,22 @@ class WindSection(Section):
         "[default, assumed; §7.1]",
     )
     bridge_loads: bool = Field(True, description="buffeting and mean loads on the deck (§10)")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _renamed(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            if data.get("car_load_model") == "points":
+                raise ValueError(
+                    "car_load_model = 'points' was replaced by 'field' (one ground field "
+                    "sampled by the moving cars, convective phase included)"
+                )
+            if "load_points" in data:
+                raise ValueError(
+                    "load_points was replaced by field_spacing (m between the load points of "
+                    "car_load_model = 'field')"
+                )
+        return data
 
 
 class TrackSection(Section):
@@ -316,11 +333,6 @@ class Scenario(Section):
                 f"vehicle.car_spacing = {v.car_spacing} m is shorter than the car, "
                 f"wind.car.length = {self.wind.car.length} m: the cars would overlap"
             )
-        if v.cars > 1 and self.wind.car_load_model != "scf":
-            raise ValueError(
-                f"vehicle.cars = {v.cars} needs wind.car_load_model = 'scf' (the point-load "
-                f"model drives one car), got {self.wind.car_load_model!r}"
-            )
         return self
 
     # -- construction -------------------------------------------------------------------------
@@ -395,9 +407,10 @@ def _describe(error: ValidationError, source: str) -> str:
         path = ".".join(str(p) for p in item["loc"]) or "(root)"
         if item["type"] == "extra_forbidden":
             lines.append(f"{source}: unknown key {path!r}")
-        elif not item["loc"]:
-            # a check across sections names its keys itself; the input is the whole scenario
-            lines.append(f"{source}: {item['msg'].removeprefix('Value error, ')}")
+        elif not item["loc"] or isinstance(item.get("input"), dict):
+            # a check across keys names them itself; the input is a whole section
+            prefix = "" if not item["loc"] else f"{path}: "
+            lines.append(f"{source}: {prefix}{item['msg'].removeprefix('Value error, ')}")
         else:
             lines.append(f"{source}: {path} = {item.get('input')!r}: {item['msg']}")
     return "; ".join(lines)

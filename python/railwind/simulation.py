@@ -50,8 +50,8 @@ from railwind.scenario import Scenario
 from railwind.track import irregularities, read_csv
 from railwind.vehicle import VehicleParams
 from railwind.wind.car_loads import car_wind_loads
-from railwind.wind.car_points import car_point_wind_loads, point_resultant
-from railwind.wind.deck_loads import deck_wind_loads
+from railwind.wind.deck_loads import deck_loads, deck_wind_loads
+from railwind.wind.line_field import field_car_loads, sample_line_field
 from railwind.wind.synthesis import SynthesisGrid
 from railwind.wind.train_loads import train_wind_loads
 
@@ -131,8 +131,9 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
             irr.right_lateral,
         ]
     clock = time.perf_counter()
+    wind_facts: dict[str, Any] = {}
     if s.wind.enabled:
-        kwargs |= _wind(s, bridge, flat, duration)
+        kwargs |= _wind(s, bridge, flat, duration, x_start, wind_facts)
     wind_s = time.perf_counter() - clock
     if progress:
         progress(f"running {duration:.1f} s of simulated time ({n_steps} steps)")
@@ -178,6 +179,8 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
     window = ((-x_start - offset) / speed, (length - x_start + offset) / speed)
     clock = time.perf_counter()
     summary = summarize(raw, window, s, wall=wall, simulated=duration)
+    if wind_facts:
+        summary["wind_field"] = wind_facts
     summary["timing"] |= {
         "wind_s": wind_s,
         "build_s": raw["build_s"],
@@ -404,12 +407,11 @@ def _irregularity(s: Scenario, x0: float, x1: float):
 def car_body_loads(
     s: Scenario, flat: dict[str, float], duration: float
 ) -> list[NDArray[np.float64]]:
-    """The wind loads on the car body about its CG in track axes (x forward, y left = leeward,
-    z up), one sample every ``wind.dt_w`` (s) over ``duration`` (s): ``[side (N), lift (N),
-    roll (N·m)]`` with ``car_load_model = "scf"``, and ``[side, lift, roll, pitch, yaw]``
-    (moments in N·m, right-handed about y and z) with ``"points"``. One car: each array has
-    shape ``(samples,)``; a train (``vehicle.cars ≥ 2``, SCF model only): ``(cars, samples)``,
-    car 0 leading, from :func:`railwind.wind.train_loads.train_wind_loads`."""
+    """The wind loads of ``car_load_model = "scf"`` on the car body about its CG in track axes
+    (x forward, y left = leeward, z up), one sample every ``wind.dt_w`` (s) over ``duration``
+    (s): ``[side (N), lift (N), roll (N·m)]``. One car: each array has shape ``(samples,)``; a
+    train (``vehicle.cars ≥ 2``): ``(cars, samples)``, car 0 leading, from
+    :func:`railwind.wind.train_loads.train_wind_loads`."""
     w = s.wind
     common = dict(
         U=w.U,
@@ -422,36 +424,18 @@ def car_body_loads(
         axes=w.axes,
         terrain=w.terrain,
         C=w.decay,
-    )
-    # Track axes: wind along +y, so overturning to leeward is −M_x; a nose-up pitch is −M_y.
-    if s.vehicle.cars > 1:
-        train = train_wind_loads(
-            **common,
-            cars=s.vehicle.cars,
-            spacing=s.vehicle.car_spacing,
-            scf=w.scf,
-            form=w.scf_form,
-            fit=w.scf_fit,
-            reference_height=w.moment_reference_height,
-            cg_height=flat["carbody.cg_height"],
-        )
-        return [np.ascontiguousarray(x) for x in (train["side"], train["lift"], -train["roll"])]
-    if w.car_load_model == "scf":
-        car = car_wind_loads(
-            **common,
-            scf=w.scf,
-            form=w.scf_form,
-            fit=w.scf_fit,
-            reference_height=w.moment_reference_height,
-            cg_height=flat["carbody.cg_height"],
-        )
-        return [car["side"], car["lift"], -car["roll"]]
-    car = point_resultant(
-        car_point_wind_loads(**common, points=w.load_points),
+        scf=w.scf,
+        form=w.scf_form,
+        fit=w.scf_fit,
         reference_height=w.moment_reference_height,
         cg_height=flat["carbody.cg_height"],
     )
-    return [car["side"], car["lift"], -car["roll"], -car["pitch"], car["yaw"]]
+    # Track axes: wind along +y, so overturning to leeward is −M_x.
+    if s.vehicle.cars > 1:
+        train = train_wind_loads(**common, cars=s.vehicle.cars, spacing=s.vehicle.car_spacing)
+        return [np.ascontiguousarray(x) for x in (train["side"], train["lift"], -train["roll"])]
+    car = car_wind_loads(**common)
+    return [car["side"], car["lift"], -car["roll"]]
 
 
 def load_period(duration: float) -> float:
@@ -465,25 +449,73 @@ def load_period(duration: float) -> float:
     return float(SynthesisGrid.of(1.0, math.ceil(duration)).fft_len)
 
 
-def _wind(s: Scenario, bridge: Bridge, flat: dict[str, float], duration: float) -> dict:
+def _wind(
+    s: Scenario,
+    bridge: Bridge,
+    flat: dict[str, float],
+    duration: float,
+    x_start: float,
+    facts: dict[str, Any],
+) -> dict:
+    """The core's wind arguments: car loads (and deck loads) every ``wind.dt_w`` over the load
+    period. With ``car_load_model = "field"`` the cars and the deck sample one line field and
+    ``facts`` receives its sampling (spacing, points, nodes)."""
     w = s.wind
     period = load_period(duration + w.dt_w)
-    out = {
-        "wind_dt": w.dt_w,
-        "wind_hold": w.hold,
-        "car_loads": car_body_loads(s, flat, period),
-    }
-    if w.bridge_loads:
-        deck = deck_wind_loads(
-            bridge.deck_nodes(),
+    out: dict[str, Any] = {"wind_dt": w.dt_w, "wind_hold": w.hold}
+    deck_x = bridge.deck_nodes() if w.bridge_loads else None
+    if w.car_load_model == "field":
+        samples = sample_line_field(
             U=w.U,
+            V=s.run.speed,
             z=w.z,
             dt_w=w.dt_w,
             duration=period,
             seed=s.run.seed,
+            x_start=x_start,
+            L=w.car.length,
+            cars=s.vehicle.cars,
+            car_spacing=s.vehicle.car_spacing,
+            deck_x=deck_x,
+            spacing=w.field_spacing,
+            scf=w.scf,
             terrain=w.terrain,
             C=w.decay,
         )
+        cars = field_car_loads(
+            samples,
+            U=w.U,
+            car=w.car,
+            axes=w.axes,
+            reference_height=w.moment_reference_height,
+            cg_height=flat["carbody.cg_height"],
+        )
+        # Track axes: wind along +y, so overturning to leeward is −M_x; a nose-up pitch is −M_y.
+        signs = {"side": 1.0, "lift": 1.0, "roll": -1.0, "pitch": -1.0, "yaw": 1.0}
+        rows = [np.array([sign * car[name] for car in cars]) for name, sign in signs.items()]
+        out["car_loads"] = [np.ascontiguousarray(r[0] if len(cars) == 1 else r) for r in rows]
+        deck_u, deck_w = samples.deck_u, samples.deck_w
+        facts |= {
+            "spacing_m": samples.sampling.spacing,
+            "points": int(samples.sampling.offsets.size),
+            "nodes": samples.nodes,
+        }
+    else:
+        out["car_loads"] = car_body_loads(s, flat, period)
+        if deck_x is not None:
+            field = deck_wind_loads(
+                deck_x,
+                U=w.U,
+                z=w.z,
+                dt_w=w.dt_w,
+                duration=period,
+                seed=s.run.seed,
+                terrain=w.terrain,
+                C=w.decay,
+            )
+            deck_u, deck_w = field["u"], field["w"]
+    if deck_x is not None:
+        deck = deck_loads(deck_u, deck_w, U=w.U)
         # windward edge up (nose-up) is a negative rotation about +x in track axes
         out["deck_loads"] = [
             np.ascontiguousarray(deck["drag"].T),

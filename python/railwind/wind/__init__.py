@@ -1,18 +1,14 @@
 """The wind model: spectra and coherence relative to the running vehicle, spanwise correlation
 functions (SCFs), buffeting-force spectra of the car, FFT synthesis of load time histories, and
-the loads on a train of several partially coherent cars.
+the loads on a train of several partially coherent cars, and one ground field along the line
+sampled by the moving cars and the deck.
 
 SI units; frequencies ``n`` in Hz; one-sided spectra. ``component`` is ``"u"`` (along-wind,
 lateral to the car) or ``"w"`` (vertical).
 """
 
 from railwind.wind.car_loads import car_wind_load_variance, car_wind_loads
-from railwind.wind.car_points import (
-    car_point_processes,
-    car_point_wind_loads,
-    discrete_scf,
-    load_points,
-)
+from railwind.wind.car_points import discrete_scf, load_points, point_resultant
 from railwind.wind.coherence import (
     PolynomialCoherence,
     exact_coherence,
@@ -22,6 +18,14 @@ from railwind.wind.coherence import (
 )
 from railwind.wind.deck_loads import DeckAerodynamics, deck_load_gains, deck_wind_loads
 from railwind.wind.forces import CarAerodynamics, buffeting_gains, car_force_spectra, static_loads
+from railwind.wind.line_field import (
+    CarSampling,
+    FieldSamples,
+    LineField,
+    field_car_loads,
+    max_spacing,
+    sample_line_field,
+)
 from railwind.wind.scf import scf, scf_exponential, scf_polynomial
 from railwind.wind.spectra import (
     Terrain,
@@ -51,7 +55,10 @@ from railwind.wind.train_loads import (
 
 __all__ = [
     "CarAerodynamics",
+    "CarSampling",
     "DeckAerodynamics",
+    "FieldSamples",
+    "LineField",
     "PolynomialCoherence",
     "SynthesisGrid",
     "Terrain",
@@ -59,8 +66,6 @@ __all__ = [
     "car_centres",
     "car_force_spectra",
     "car_load_processes",
-    "car_point_processes",
-    "car_point_wind_loads",
     "car_wind_load_variance",
     "car_wind_loads",
     "deck_load_gains",
@@ -68,6 +73,7 @@ __all__ = [
     "derive_seed",
     "discrete_scf",
     "exact_coherence",
+    "field_car_loads",
     "fit_alpha0",
     "fit_polynomial",
     "friction_velocity",
@@ -75,10 +81,13 @@ __all__ = [
     "ground_variance",
     "hold",
     "load_points",
+    "max_spacing",
     "mean_wind",
+    "point_resultant",
     "running_coherence",
     "running_cross_spectrum",
     "running_spectrum",
+    "sample_line_field",
     "scf",
     "scf_exponential",
     "scf_polynomial",
