@@ -1,6 +1,6 @@
 """Cost of the line field (``wind.car_load_model = "field"``): one fixed-point u and w field
 along the default crossing (10 spans plus approach and run-out, the car's load points 0.5 m
-apart, the deck nodes), over the run's load period at Δt_w, and the car's sampling of it.
+apart, the deck nodes), over its synthesis period at Δt_w, and the car's sampling of it.
 
 Times the synthesis of the field alone (``LineField.synthesize`` at the nodes the run needs),
 then the whole ``sample_line_field`` + ``field_car_loads`` call, and compares them with the
@@ -19,7 +19,7 @@ from railwind.bridge import Bridge
 from railwind.scenario import parse_assignment
 from railwind.simulation import load_period
 from railwind.vehicle import VehicleParams
-from railwind.wind.line_field import LineField, field_car_loads, sample_line_field
+from railwind.wind.line_field import MIN_PERIOD, LineField, field_car_loads, sample_line_field
 
 
 def best(repeat: int, work) -> tuple[float, object]:
@@ -64,12 +64,13 @@ def main() -> None:
         args.repeat,
         lambda: LineField.synthesize(
             [i * 0.5 for i in range(nodes)], U=w.U, z=w.z, dt=grid_dt,
-            duration=common["duration"], seed=0,
+            duration=max(common["duration"], MIN_PERIOD), seed=0,
         ),
     )  # fmt: skip
     run_s, result = best(1, lambda: railwind.simulate(s))
     print(f"crossing: {spec['spans']} spans, {duration:.2f} s at V = {s.run.speed} m/s")
-    print(f"field: {nodes} nodes x {samples.time.size} samples (u and w): {field_s * 1e3:.1f} ms")
+    period = max(common["duration"], MIN_PERIOD)
+    print(f"field: {nodes} nodes, {period:g} s at {grid_dt} s, u and w: {field_s * 1e3:.1f} ms")
     print(
         f"field + sampling + loads: {sampled_s * 1e3:.1f} ms = "
         f"{100 * sampled_s / run_s:.1f} % of the run's {run_s:.2f} s "

@@ -111,14 +111,35 @@ def _field_loads(seed, duration, **flow):
 
 
 def test_field_loads_have_the_side_force_spectrum_of_the_cospectrum_scf():
-    # 24 field records of 40 s against one SCF record of 2400 s: scatter ≤ 4 % per band
+    # 72 field records of 40 s against one SCF record of 2400 s: scatter 1-3.5 % per band
     flow = dict(U=25.0, V=60.0, z=20.0)
     scf_side = w.car_wind_loads(dt_w=0.05, duration=2400.0, seed=1, **flow)["side"]
     reference = _band_psd(scf_side, 20.0, nperseg=256)
-    field = np.array([_field_loads(seed, 40.0, **flow)["side"] for seed in range(24)])
+    field = np.array([_field_loads(seed, 40.0, **flow)["side"] for seed in range(72)])
     measured = _band_psd(field, 20.0, nperseg=256).mean(axis=0)
     np.testing.assert_allclose(measured / reference, 1.0, atol=0.1)
     assert field.mean() == pytest.approx(scf_side.mean(), rel=0.01)  # the same static load
+
+
+def test_a_short_crossing_sees_the_slow_gusts_of_a_long_field():
+    # within 8 s windows: 24 field records against one SCF record of 1200 s cut into 150
+    # windows (scatter of the mean window variance ≤ 6 %); a field of one crossing's period
+    # lacks the gusts slower than the crossing
+    flow = dict(U=30.0, V=60.0, z=20.0)
+    scf = w.car_wind_loads(dt_w=0.05, duration=1200.0, seed=5, **flow)["side"]
+    reference = np.mean(np.var(scf[: 150 * 160].reshape(150, 160), axis=1))
+
+    def windows(period):
+        return np.mean([
+            np.var(w.field_car_loads(
+                w.sample_line_field(dt_w=0.05, duration=8.0, seed=k, period=period, **flow),
+                U=30.0,
+            )[0]["side"])
+            for k in range(24)
+        ])  # fmt: skip
+
+    assert windows(None) / reference == pytest.approx(1.0, abs=0.15)
+    assert windows(8.0) / reference < 0.7
 
 
 def test_field_loads_give_the_yaw_and_pitch_moments_of_the_cospectrum():

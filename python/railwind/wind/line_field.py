@@ -52,6 +52,13 @@ POINTS_PER_CAR = 16
 #: The load-point spacing used when none is asked for, m (if the limits allow it).
 DEFAULT_SPACING = 0.5
 
+#: The shortest period over which the field is synthesized, s. The ground lines start at
+#: 1/period: over a period of one crossing (8 s) the gusts slower than the crossing are
+#: missing and the car's side force within it has 0.73 of its standard deviation; over 64 s
+#: it is within 2 % of the SCF mode's (40 seeds, U = 30, V = 60). The moving-frame spectrum of
+#: the SCF mode takes those slow gusts in through S_M at its lowest line.
+MIN_PERIOD = 64.0
+
 #: The largest line field (u and w together) that is synthesized, bytes.
 MAX_FIELD_BYTES = 4 * 2**30
 
@@ -214,6 +221,7 @@ def sample_line_field(
     scf: bool = True,
     terrain: str = "B",
     C: float = DEFAULT_DECAY,
+    period: float | None = None,
 ) -> FieldSamples:
     """Synthesizes the line field where a train of ``cars`` cars of length ``L`` (m) and the
     deck nodes ``deck_x`` (m along the line) sample it, and samples it.
@@ -221,13 +229,18 @@ def sample_line_field(
     Car 0's centre is at ``x_start`` (m along the line) at t = 0, car ``c`` ``c·car_spacing``
     (m) behind it, all running at ``V`` (m/s); the wind is sampled every ``dt_w`` (s) over
     ``duration`` (s). ``U`` (m/s) at height ``z`` (m) over ``terrain``; Davenport decay ``C``.
+    The field is synthesized over ``period`` (s, default ``max(duration, MIN_PERIOD)``) and
+    its first ``duration`` sampled.
     """
     if int(cars) != cars or cars < 1:
         raise ConfigError(f"cars must be a positive integer, got {cars!r}")
     plan = CarSampling.plan(V=V, dt_w=dt_w, L=L, spacing=spacing, scf=scf)
-    grid = SynthesisGrid.of(dt_w, duration)
+    record = SynthesisGrid.of(dt_w, duration)
+    grid = SynthesisGrid.of(dt_w, max(duration, MIN_PERIOD) if period is None else period)
+    if grid.n_steps < record.n_steps:
+        raise ConfigError(f"period = {period!r} s is shorter than duration = {duration!r} s")
     starts = np.rint(-np.arange(int(cars)) * positive("car_spacing", car_spacing) / plan.unit)
-    steps = np.arange(grid.n_steps) * plan.advance
+    steps = np.arange(record.n_steps) * plan.advance
     reach = steps[-1] + np.ptp(plan.offsets) + np.ptp(starts) + 1
     _check_size(min(reach, int(cars) * plan.offsets.size * steps.size), grid, duration, V, dt_w)
     # grid index of every (car, point, step), counted from car 0's centre at t = 0
@@ -240,14 +253,14 @@ def sample_line_field(
         terrain=terrain, C=C,
     )  # fmt: skip
     at = car_rank[inverse.reshape(index.shape)]
-    step = np.arange(grid.n_steps)
+    step = np.arange(record.n_steps)
     return FieldSamples(
-        grid.time,
+        record.time,
         plan,
         field.u[at, step],
         field.w[at, step],
-        field.u[deck_rank],
-        field.w[deck_rank],
+        field.u[deck_rank, : record.n_steps],
+        field.w[deck_rank, : record.n_steps],
         int(nodes.size),
     )
 
