@@ -94,3 +94,20 @@ def test_diverging_integration_raises_solver_error_with_its_state(one_span):
         rb.moving_load_response(one_span, loads=[1e305], speed=60.0, dt=1e-3, duration=0.1)
     err = info.value
     assert 0.0 < err.time <= 0.1 and err.iterations >= 0 and math.isinf(err.residual)
+
+
+def test_derived_parameters_follow_the_set_ones():
+    # G = E/(2(1 + ν)) of the E that is set: the first torsion mode f = (1/2L) sqrt(GJ/I_p)
+    base = rb.Bridge(spans=1).resolved()
+    stiff = rb.Bridge(spans=1, E=2.0 * base["E"], cutoff_hz=200.0)
+    spec = stiff.resolved()
+    assert spec["G"] == pytest.approx(2.0 * base["G"], rel=1e-12)
+    modes = stiff.modes()
+    torsion = min(f for f, k in zip(modes.frequency_hz, modes.kind, strict=True) if k == "torsion")
+    expected = math.sqrt(spec["G"] * spec["J_torsion"] / spec["polar_mass_per_length"])
+    assert torsion == pytest.approx(expected / (2 * spec["span_length"]), rel=0.01)
+    # the polar mass ρ(I_v + I_l) + dead-load share follows a set I_vertical
+    deeper = rb.Bridge(spans=1, I_vertical=base["I_vertical"] + 1.0).resolved()
+    density = rb.defaults()["density"]["value"]
+    polar_gain = deeper["polar_mass_per_length"] - base["polar_mass_per_length"]
+    assert polar_gain == pytest.approx(density, rel=1e-12)

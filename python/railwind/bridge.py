@@ -51,15 +51,16 @@ def _default(name: str) -> Any:
     return defaults()[name]["value"]
 
 
-def _derived() -> dict[str, float]:
-    """mass_per_length, polar_mass_per_length and G derived from the TOML defaults."""
-    dead_mass = _default("second_stage_dead_load") / GRAVITY
-    rho = _default("density")
+def _derived(values: dict[str, Any]) -> dict[str, float]:
+    """mass_per_length, polar_mass_per_length and G derived from the other parameters
+    (``values``: the set or default value of each)."""
+    dead_mass = values["second_stage_dead_load"] / GRAVITY
+    rho = values["density"]
     return {
-        "mass_per_length": rho * _default("area") + dead_mass,
-        "polar_mass_per_length": rho * (_default("I_vertical") + _default("I_lateral"))
-        + dead_mass * _default("deck_width") ** 2 / 12.0,
-        "G": _default("E") / (2.0 * (1.0 + _default("poisson"))),
+        "mass_per_length": rho * values["area"] + dead_mass,
+        "polar_mass_per_length": rho * (values["I_vertical"] + values["I_lateral"])
+        + dead_mass * values["deck_width"] ** 2 / 12.0,
+        "G": values["E"] / (2.0 * (1.0 + values["poisson"])),
     }
 
 
@@ -177,9 +178,13 @@ class Bridge:
 
     def resolved(self) -> dict[str, Any]:
         """Every parameter with the defaults filled in (the dict passed to railcore)."""
-        derived = _derived()
+        given = asdict(self)
+        base = {name: _default(name) for name in defaults()} | {
+            k: v for k, v in given.items() if v is not None
+        }
+        derived = _derived(base)
         out: dict[str, Any] = {}
-        for name, value in asdict(self).items():
+        for name, value in given.items():
             if value is None and name in derived:
                 value = derived[name]
             elif value is None and name in defaults():
