@@ -3,7 +3,12 @@ approach, Δt = 2e-4 s, the relative errors averaged over four seeds. Each pair 
 SCF shares its turbulence, so the car's differences are the SCFs' own; the bridge's vertical
 error of one short crossing scatters by a few per cent either way (the deck's own buffeting and
 the car's passage dominate it), hence the mean over seeds. The full-size numbers are in
-docs/reproduction.md."""
+docs/reproduction.md.
+
+The SCF here is the paper's (exponential, fitted to the magnitude coherence). With the
+co-spectrum these two-span runs do not resolve two of the trends: one seed's car error comes
+out negative and the bridge vertical error is −5.2 % at V = 40 (mean of four seeds); the
+ten-span studies with three seeds show both (docs/reproduction.md)."""
 
 import numpy as np
 import pytest
