@@ -78,6 +78,11 @@ def test_derailment_coefficient_and_its_floor():
     np.testing.assert_allclose(ix.derailment_coefficient(q, p), [0.125, 0.5, 5.0])
 
 
+def test_a_wheel_off_the_rail_unloads_fully():
+    # one wheel lifted, then both: the rate is 1 in each, never an error
+    np.testing.assert_allclose(ix.wheel_load_reduction([0.0, 0.0], [50e3, 0.0]), [1.0, 1.0])
+
+
 def test_wheel_load_reduction_both_forms():
     left, right = np.array([80e3, 60e3]), np.array([80e3, 100e3])
     np.testing.assert_allclose(ix.wheel_load_reduction(left, right), [0.0, 0.25])
@@ -100,7 +105,7 @@ def test_relative_error_and_limits():
         (lambda: ix.sperling(np.ones(100), fs=10.0, direction="sideways"), "direction"),
         (lambda: ix.sperling(np.ones(100), fs=10.0, direction="lateral", segment=60), "segment"),
         (lambda: ix.derailment_coefficient([1.0, 2.0], [1.0]), "Q"),
-        (lambda: ix.wheel_load_reduction([0.0], [0.0]), "P_left"),
+        (lambda: ix.wheel_load_reduction([-1.0], [0.0]), "P_left"),
         (lambda: ix.assess({"comfort": 1.0}), "comfort"),
     ],
 )

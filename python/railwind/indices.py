@@ -130,17 +130,22 @@ def wheel_load_reduction(
     """Wheel-load reduction rate of a wheelset from its two vertical wheel–rail forces (N).
 
     Default form ``|P_L − P_R| / (P_L + P_R)`` (physics §15); with ``static`` (the static wheel
-    load P̄, N) the per-wheel form ``(P̄ − min(P_L, P_R)) / P̄``.
+    load P̄, N) the per-wheel form ``(P̄ − min(P_L, P_R)) / P̄``. A wheel off the rail has
+    P = 0: the rate is then 1, also when both wheels of the wheelset are off at once.
     """
     left, right = _pair("P_left", P_left, "P_right", P_right)
+    for name, p in (("P_left", left), ("P_right", right)):
+        if np.any(p < 0.0):
+            index = int(np.argmax(p < 0.0))
+            raise ConfigError(
+                f"{name} must be ≥ 0 (contact pushes); at index {index} it is {p[index]!r}"
+            )
     if static is not None:
         p0 = positive("static", static)
         return (p0 - np.minimum(left, right)) / p0
     total = left + right
-    if np.any(total <= 0.0):
-        index = int(np.argmax(total <= 0.0))
-        raise ConfigError(f"P_left + P_right must be > 0; at index {index} it is {total[index]!r}")
-    return np.abs(left - right) / total
+    airborne = total == 0.0
+    return np.where(airborne, 1.0, np.abs(left - right) / np.where(airborne, 1.0, total))
 
 
 def wheelset_lateral_force_limit(axle_load: float) -> float:
