@@ -21,6 +21,15 @@ def car_load_stats(case):
     return {"side_std": float(np.std(loads["side"])), "roll_std": float(np.std(loads["roll"]))}
 
 
+def derails_at_80(case):
+    """The synthetic summary, except that the run at 80 m/s without SCF derails (and keeps
+    what it computed)."""
+    summary = synthetic_summary(case)
+    if case.values.get("run.speed") == 80.0 and not case.scf:
+        summary |= {"status": "derailed", "detail": "wheel 3 lifted 0.0270 m at t = 0.6000 s"}
+    return summary
+
+
 def fails_at_70(case):
     if case.values.get("run.speed") == 70.0:
         raise RuntimeError("solver diverged at t = 1.25 s")
@@ -55,3 +64,8 @@ def synthetic_summary(case):
 def synthetic_case(base, case):
     """Stands in for :func:`railwind.study.simulate_case` in CLI tests."""
     return synthetic_summary(case)
+
+
+def derailing_case(base, case):
+    """:func:`synthetic_case` with the derailment of :func:`derails_at_80`."""
+    return derails_at_80(case)

@@ -53,3 +53,16 @@ def test_vehicle_speed_study_writes_the_papers_figures(tmp_path, synthetic):
     errors = [float(r["bridge.midspan_lateral_acc_rms.error_pct"]) for r in noscf]
     assert errors == pytest.approx([20.0] * 5)
     assert not (tmp_path / "deviations.csv").exists()
+
+
+def test_a_study_with_a_derailed_run_exits_non_zero_and_keeps_it(tmp_path, monkeypatch):
+    monkeypatch.setattr(railwind.study, "simulate_case", study_cases.derailing_case)
+    result = CliRunner().invoke(app, ["study", "vehicle-speed", "--out", str(tmp_path)])
+    assert result.exit_code == 1, result.output
+    assert "9 of 10 runs ok" in result.output
+    assert "speed=80-noscf-s0" in result.output and "derailed" in result.output
+    cases = {r["case"]: r for r in _read(tmp_path / "cases.csv")}
+    assert cases["speed=80-noscf-s0"]["status"] == "derailed"
+    assert "lifted" in cases["speed=80-noscf-s0"]["error"]
+    summary = _read(tmp_path / "summary.csv")
+    assert len(summary) == 9  # the derailed run is left out of the tables

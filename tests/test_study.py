@@ -88,6 +88,31 @@ def test_a_failing_case_is_recorded_and_the_study_goes_on(tmp_path):
     assert sum(r.status == "ok" for r in results) == 8
 
 
+def test_a_derailed_run_keeps_its_status_and_results_and_is_not_rerun(tmp_path):
+    cases = case_matrix("vehicle-speed")
+    results = run_cases(cases, study_cases.derails_at_80, tmp_path)
+    stopped = [r for r in results if r.status != "ok"]
+    assert [(r.case.name, r.status) for r in stopped] == [("speed=80-noscf-s0", "derailed")]
+    assert "lifted" in stopped[0].error
+    assert stopped[0].summary["vehicle.carbody_lateral_acc_rms"] > 0  # what it computed
+    rows = aggregate(results)
+    assert not any(r["run.speed"] == 80.0 and not r["scf"] for r in rows)  # out of the tables
+    again = run_cases(cases, study_cases.fails_at_70, tmp_path)  # resume: nothing reruns
+    assert _summaries(again) == _summaries(results)
+
+
+def test_a_case_file_of_another_layout_is_run_again(tmp_path):
+    case = Case("only", {"run.speed": 40.0})
+    run_cases([case], study_cases.car_load_stats, tmp_path)
+    path = tmp_path / "cases" / "only.json"
+    data = json.loads(path.read_text())
+    data["case"]["colour"] = "red"
+    path.write_text(json.dumps(data))
+    results = run_cases([case], study_cases.car_load_stats, tmp_path)
+    assert results[0].status == "ok"
+    assert "colour" not in json.loads(path.read_text())["case"]
+
+
 def test_changed_overrides_are_not_taken_from_disk(tmp_path):
     case = Case("only", {"run.speed": 40.0})
     run_cases([case], study_cases.car_load_stats, tmp_path)

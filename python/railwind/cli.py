@@ -208,7 +208,9 @@ def study(
     Writes cases/<case>.json as each case finishes (a rerun resumes), cases.csv (one row per
     run), summary.csv (mean, spread and 95 % Student-t interval over seeds, relative errors
     without vs with SCF), for the discretization study deviations.csv (each Δt_w against the
-    finest), and the figures like the paper's Figs 7-8 or 10-13 as PNG.
+    finest), and the figures like the paper's Figs 7-8 or 10-13 as PNG. Runs that derailed,
+    diverged or failed stay in cases.csv with their status and reason, are left out of the
+    tables, are listed at the end, and make the command exit with 1.
     """
     from functools import partial
 
@@ -259,10 +261,16 @@ def study(
         write_table(table_deviations, out / "deviations.csv")
     figures = study_figures(name, summary, out, table_deviations) if summary else []
     failed = [r for r in results if r.status != "ok"]
-    for r in failed:
-        console.print(f"[yellow]{r.case.name}[/yellow] failed: {r.error}")
     console.print(f"{len(results) - len(failed)} of {len(results)} runs ok; tables in {out}")
     console.print(f"figures: {', '.join(p.name for p in figures) or 'none'}")
+    if failed:
+        table = Table(title=f"{len(failed)} runs did not complete (left out of the tables)")
+        for column in ("case", "status", "reason"):
+            table.add_column(column)
+        for r in failed:
+            table.add_row(r.case.name, r.status, r.error)
+        console.print(table)
+        raise typer.Exit(1)
 
 
 @app.command()

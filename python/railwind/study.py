@@ -59,9 +59,16 @@ class Case:
         return {**self.values, "wind.scf": self.scf, "run.seed": self.seed}
 
 
+#: Case statuses that are results: a run that completed, or stopped with its reason (the
+#: same inputs stop it again). ``"failed"`` (an exception) is run again on resume.
+FINISHED = ("ok", "derailed", "diverged")
+
+
 @dataclass(frozen=True)
 class CaseResult:
-    """What one case left: ``status`` ``"ok"`` or ``"failed"``, its summary or its error."""
+    """What one case left: ``status`` ``"ok"``, the run's own ``"derailed"`` or ``"diverged"``
+    (with the summary of what it computed and its reason as ``error``), or ``"failed"`` (an
+    exception, with its message)."""
 
     case: Case
     status: str
@@ -125,14 +132,19 @@ def run_cases(
 
 
 def evaluate_safely(evaluate: Evaluator, case: Case) -> CaseResult:
-    """Runs one case in a worker; any exception becomes a ``failed`` result with its message."""
+    """Runs one case in a worker; any exception becomes a ``failed`` result with its message.
+    A summary whose ``status`` is not ``"completed"`` (a run that derailed or diverged) keeps
+    that status, its ``detail`` as the error, and what it computed."""
     os.environ["RAILWIND_THREADS"] = "1"  # workers × threads must not exceed the machine
     try:
-        summary = evaluate(case)
+        summary = json.loads(json.dumps(evaluate(case)))
     except Exception as error:  # a failing case is recorded, the study goes on
         detail = traceback.format_exception_only(type(error), error)[-1].strip()
         return CaseResult(case, "failed", error=detail)
-    return CaseResult(case, "ok", summary=json.loads(json.dumps(summary)))
+    run_status = summary.get("status", "completed")
+    if run_status != "completed":
+        return CaseResult(case, str(run_status), summary, str(summary.get("detail", "")))
+    return CaseResult(case, "ok", summary=summary)
 
 
 def _execute(
@@ -195,21 +207,24 @@ def _store(folder: Path, result: CaseResult, fingerprint: str) -> None:
 
 
 def _load(folder: Path, case: Case, fingerprint: str) -> CaseResult | None:
-    """The stored result of ``case`` if it finished with the same overrides and fingerprint;
-    failed cases and unreadable or stale files are run again."""
+    """The stored result of ``case`` if it finished (:data:`FINISHED`) with the same overrides
+    and fingerprint; failed cases and unreadable or stale files are run again."""
     path = folder / f"{case.name}.json"
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return None
-    stored = Case(**data.get("case", {}))
+    try:
+        stored = Case(**data.get("case", {}))
+    except TypeError:  # a case file of another layout: run the case again
+        return None
     if (
-        data.get("status") != "ok"
+        data.get("status") not in FINISHED
         or stored != _normalized(case)
         or data.get("fingerprint", "") != fingerprint
     ):
         return None
-    return CaseResult(stored, "ok", summary=data.get("summary", {}))
+    return CaseResult(stored, data["status"], data.get("summary", {}), data.get("error", ""))
 
 
 def _normalized(case: Case) -> Case:
@@ -224,15 +239,13 @@ def _normalized(case: Case) -> Case:
 
 def simulate_case(base: dict[str, Any], case: Case) -> dict[str, Any]:
     """Evaluator of the paper's studies: the coupled run of ``base`` (a scenario as a dict)
-    with the case's overrides; returns the flattened summary (``vehicle.…``, ``bridge.…``)."""
+    with the case's overrides; returns the flattened summary (``vehicle.…``, ``bridge.…``,
+    and ``status``/``detail``, so that a derailed or diverged run is recorded as such)."""
     from railwind.scenario import Scenario
     from railwind.simulation import simulate
 
     scenario = Scenario.from_dict(base).with_values(case.overrides())
-    result = simulate(scenario)
-    if result.status != "completed":
-        raise RuntimeError(f"run {result.status}: {result.summary['detail']}")
-    return flatten(result.summary)
+    return flatten(simulate(scenario).summary)  # a stopped run keeps its status and detail
 
 
 def flatten(summary: dict[str, Any], prefix: str = "") -> dict[str, Any]:
