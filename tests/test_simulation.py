@@ -407,3 +407,33 @@ def test_runs_that_differ_in_the_interval_share_their_turbulence():
     lines = np.arange(coarse.size - 1)  # up to, not including, the coarse Nyquist line
     gap = np.abs(fine[lines] - coarse[lines]).max() / np.abs(fine).max()
     assert gap < 1e-4, gap
+
+
+def test_a_derailed_run_keeps_its_files_and_says_which_window_its_indices_cover(tmp_path):
+    # U = 80 m/s on two spans blows the car off the track before it reaches the bridge
+    result = CliRunner().invoke(
+        app,
+        [
+            "run",
+            "--out",
+            str(tmp_path),
+            "--set",
+            "bridge.spans=2",
+            "--set",
+            "wind.U=80",
+            "--set",
+            "output.figures=false",
+        ],
+    )
+    assert result.exit_code == 3, result.output
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["status"] == "derailed" and "lifted" in summary["detail"]
+    window = summary["window"]
+    assert window["basis"].startswith("whole record")
+    with h5py.File(tmp_path / "timeseries.h5") as h5:
+        t = h5["time"][()]
+        assert window["start_s"] == t[0] and window["end_s"] == t[-1] < window["on_bridge_start_s"]
+        # a wheel that left the rail carries no load, never a tensile one
+        loads = [h5[f"P_w{w}_{side}"][()] for w in range(4) for side in ("left", "right")]
+    assert min(p.min() for p in loads) == 0.0
+    assert summary["vehicle"]["wheel_load_reduction_max"] == 1.0

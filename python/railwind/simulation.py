@@ -277,7 +277,7 @@ def summarize(
                 "steps": raw["steps"],
                 "newton_iterations": raw["newton_iterations"],
             },
-            "window": {"start_s": window[0], "end_s": window[1]},
+            "window": _window_used(t, window),
             "seed": s.run.seed,
         }
     )
@@ -286,6 +286,27 @@ def summarize(
 def _prefix(car: int) -> str:
     """Channel-name prefix of car ``car``: none for the leading car, ``car{k}_`` behind it."""
     return f"car{car}_" if car else ""
+
+
+def _window_used(t: NDArray[np.float64], window: tuple[float, float]) -> dict[str, Any]:
+    """The window (s) over which the leading car's indices were taken: the time it is on the
+    bridge, cut at the end of the record if the run stopped on it, or the whole record if it
+    stopped before the car reached the bridge (``basis`` says which)."""
+    inside = (t >= window[0]) & (t <= window[1])
+    if inside.sum() < 2:
+        basis = "whole record: the run stopped before the car reached the bridge"
+    elif t[-1] < window[1]:
+        basis = "on the bridge until the run stopped"
+    else:
+        basis = "on the bridge"
+    used = t[_on(t, window)]
+    return {
+        "start_s": float(used[0]),
+        "end_s": float(used[-1]),
+        "on_bridge_start_s": window[0],
+        "on_bridge_end_s": window[1],
+        "basis": basis,
+    }
 
 
 def _on(t: NDArray[np.float64], window: tuple[float, float]) -> NDArray[np.bool_]:
