@@ -515,7 +515,7 @@ def _wind(
         signs = {"side": 1.0, "lift": 1.0, "roll": -1.0, "pitch": -1.0, "yaw": 1.0}
         rows = [np.array([sign * car[name] for car in cars]) for name, sign in signs.items()]
         out["car_loads"] = [np.ascontiguousarray(r[0] if len(cars) == 1 else r) for r in rows]
-        deck_u, deck_w = samples.deck_u, samples.deck_w
+        deck = deck_loads(samples.deck_u, samples.deck_w, U=w.U) if deck_x is not None else None
         facts |= {
             "spacing_m": samples.sampling.spacing,
             "points": int(samples.sampling.offsets.size),
@@ -523,8 +523,9 @@ def _wind(
         }
     else:
         out["car_loads"] = car_body_loads(s, flat, period)
+        deck = None
         if deck_x is not None:
-            field = deck_wind_loads(
+            deck = deck_wind_loads(
                 deck_x,
                 U=w.U,
                 z=w.z,
@@ -534,9 +535,7 @@ def _wind(
                 terrain=w.terrain,
                 C=w.decay,
             )
-            deck_u, deck_w = field["u"], field["w"]
-    if deck_x is not None:
-        deck = deck_loads(deck_u, deck_w, U=w.U)
+    if deck is not None:
         # windward edge up (nose-up) is a negative rotation about +x in track axes
         out["deck_loads"] = [
             np.ascontiguousarray(deck["drag"].T),

@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from railwind._checks import finite_array, positive
 from railwind.errors import ConfigError
 from railwind.wind.car_points import point_resultant
-from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, static_loads
+from railwind.wind.forces import CarAerodynamics, buffeting_gains, static_loads
 from railwind.wind.spectra import DEFAULT_DECAY
 from railwind.wind.synthesis import SynthesisGrid, derive_seed, synthesize_field
 
@@ -193,10 +193,6 @@ class FieldSamples:
     deck_w: NDArray[np.float64]
     nodes: int
 
-    @property
-    def dt(self) -> float:
-        return float(self.time[1] - self.time[0]) if self.time.size > 1 else 0.0
-
     def span_average(self, component: str) -> NDArray[np.float64]:
         """The length-weighted mean of ``component`` over each car, ``(cars, steps)``: the
         process whose spectrum is ``S_M J²``."""
@@ -289,10 +285,8 @@ def field_car_loads(
     """Per car, the loads about its CG from its load points' wind (quasi-steady, §7.1, §7.4),
     by :func:`~railwind.wind.car_points.point_resultant`: ``time``, ``side``, ``lift`` (N),
     ``roll``, ``yaw``, ``pitch`` (N·m)."""
-    if axes not in AXES:
-        raise ConfigError(f"unknown axes {axes!r}; expected one of {AXES}")
     car = CarAerodynamics() if car is None else car
-    mean, gains = static_loads(car, U), buffeting_gains(car, U, axes)
+    mean, gains = static_loads(car, U), buffeting_gains(car, U, axes)  # gains check the axes
     share = samples.sampling.weights[:, None]
     out = []
     for u, w in zip(samples.u, samples.w, strict=True):
