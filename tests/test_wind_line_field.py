@@ -197,5 +197,5 @@ def test_a_spacing_too_coarse_for_the_speed_is_rejected_with_its_limit():
 
 
 def test_a_field_too_large_for_memory_is_refused_before_it_is_made():
-    with pytest.raises(ConfigError, match=r"line field would hold .* GiB"):
+    with pytest.raises(ConfigError, match=r"line field \(u and w\) would need .* GiB .*dt_w"):
         sample_line_field(dt_w=0.01, duration=3600.0, seed=0, **FLOW)

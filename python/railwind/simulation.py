@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from railwind import _railcore, indices
+from railwind import _railcore, budget, indices
 from railwind._checks import native
 from railwind.bridge import Bridge
 from railwind.contact import Profile
@@ -116,6 +116,7 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
     duration = (x_end - x_start) / speed
     n_steps = round(duration / s.solver.dt)
     record_every = max(1, round(1.0 / (s.output.sample_rate * s.solver.dt)))
+    _check_cost(s, duration, n_steps, record_every)
     report_span = spec["spans"] // 2 if s.output.report_span is None else s.output.report_span
     if report_span >= spec["spans"]:
         raise ConfigError(f"output.report_span = {report_span} but the bridge has {spec['spans']}")
@@ -226,6 +227,30 @@ def _rail_pads(s: Scenario) -> dict[str, Any]:
         return {}
     names = [n for n in type(t).model_fields if n.startswith(("rail_pad_", "rail_mass_"))]
     return {"rail_pads": True} | {n: getattr(t, n) for n in names if getattr(t, n) is not None}
+
+
+#: Recorded channels per car and of the bridge, besides time (railcore::system::channels).
+CHANNELS_PER_CAR, BRIDGE_CHANNELS = 38, 4
+
+
+def _check_cost(s: Scenario, duration: float, n_steps: int, record_every: int) -> None:
+    """Refuses, before anything is built, a run whose step count or recorded channels exceed
+    the limits of :mod:`railwind.budget` (the channels are held twice: by the core, then as
+    arrays)."""
+    inputs = (
+        f"{duration:.4g} s of travel from the track and bridge lengths at run.speed = "
+        f"{s.run.speed:g} m/s, vehicle.cars = {s.vehicle.cars}, vehicle.car_spacing = "
+        f"{s.vehicle.car_spacing:g} m, solver.dt = {s.solver.dt:g} s"
+    )
+    budget.check_steps(n_steps, inputs)
+    samples = n_steps // record_every + 1
+    channels = CHANNELS_PER_CAR * s.vehicle.cars + BRIDGE_CHANNELS + 1
+    budget.check_memory(
+        "recorded channels",
+        2 * 8 * samples * channels,
+        f"{samples} samples at output.sample_rate = {s.output.sample_rate:g} Hz × {channels} "
+        f"channels; {inputs}",
+    )
 
 
 def _train_tail(s: Scenario, car_length: float) -> float:

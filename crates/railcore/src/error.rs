@@ -62,6 +62,10 @@ pub enum Error {
         iterations: usize,
         residual: f64,
     },
+    /// A buffer the allocator could not provide (or whose size overflows): what it was for
+    /// and the bytes it needed.
+    #[error("cannot allocate {bytes:.3e} bytes for the {what}")]
+    Allocation { what: &'static str, bytes: f64 },
 }
 
 /// Checks that `value` is finite and strictly positive.

@@ -30,6 +30,7 @@ pub mod bridge;
 pub mod contact;
 pub mod error;
 pub mod linalg;
+pub mod memory;
 pub mod rng;
 pub mod solver;
 pub mod system;

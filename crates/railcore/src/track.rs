@@ -13,6 +13,7 @@
 //! the rail's velocity is `V · d/dx`.
 
 use crate::error::{Error, Result, all_finite, positive};
+use crate::memory;
 use crate::rng::{Domain, Stream, uniform_phases};
 
 /// Level of the German spectrum.
@@ -186,15 +187,17 @@ pub fn generate(options: &GenerateOptions) -> Result<Irregularity> {
         });
     }
     let lines = k_hi - k_lo + 1;
-    let n = (length / o.dx).ceil() as usize + 1;
-    let x: Vec<f64> = (0..n).map(|i| o.x_start + i as f64 * o.dx).collect();
+    let n = ((length / o.dx).ceil() as usize).saturating_add(1);
+    const GRID: &str = "track irregularity grid";
+    let mut x = memory::with_capacity(GRID, n)?;
+    x.extend((0..n).map(|i| o.x_start + i as f64 * o.dx));
     let mut comps = Vec::with_capacity(4);
     for (i, &c) in Component::ALL.iter().enumerate() {
         let phases = uniform_phases(
             Stream::in_domain(o.seed, Domain::TRACK_IRREGULARITY, i as u64),
             lines,
         );
-        let mut r = vec![0.0; n];
+        let mut r = memory::zeros(GRID, n)?;
         for (k, phi) in phases.iter().enumerate() {
             let w = (k_lo + k) as f64 * dw;
             let amp = (2.0 * o.spectrum.psd(c, w) * dw).sqrt();

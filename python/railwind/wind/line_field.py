@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from railwind import budget
 from railwind._checks import finite_array, positive
 from railwind.errors import ConfigError
 from railwind.wind.car_points import point_resultant
@@ -58,9 +59,6 @@ DEFAULT_SPACING = 0.5
 #: it is within 2 % of the SCF mode's (40 seeds, U = 30, V = 60). The moving-frame spectrum of
 #: the SCF mode takes those slow gusts in through S_M at its lowest line.
 MIN_PERIOD = 64.0
-
-#: The largest line field (u and w together) that is synthesized, bytes.
-MAX_FIELD_BYTES = 4 * 2**30
 
 #: Two positions closer than this (m) are one node of the field.
 SAME_NODE = 1e-9
@@ -262,15 +260,14 @@ def sample_line_field(
 
 
 def _check_size(nodes: int, grid: SynthesisGrid, duration: float, V: float, dt_w: float) -> None:
-    """Refuses a line field of more than :data:`MAX_FIELD_BYTES` before it is made."""
-    need = 2 * int(nodes) * grid.fft_len * 8  # u and w, float64
-    if need > MAX_FIELD_BYTES:
-        raise ConfigError(
-            f"the line field would hold {int(nodes)} nodes × {grid.fft_len} samples of u and w "
-            f"({need / 2**30:.1f} GiB, limit {MAX_FIELD_BYTES / 2**30:.0f} GiB): shorten "
-            f"the run ({duration:g} s), or raise dt_w ({dt_w:g} s), V ({V:g} m/s) or "
-            "field_spacing"
-        )
+    """Refuses a line field above the memory limit (:mod:`railwind.budget`) before it is
+    made."""
+    budget.check_memory(
+        "line field (u and w)",
+        2 * int(nodes) * grid.fft_len * 8,
+        f"{int(nodes)} nodes × {grid.fft_len} samples over {duration:g} s at dt_w = {dt_w:g} s, "
+        f"V = {V:g} m/s; raise dt_w, V or field_spacing, or shorten the run",
+    )
 
 
 def field_car_loads(

@@ -4,6 +4,7 @@
 //! the mid-span response of the reported span.
 
 use crate::error::{Result, all_finite};
+use crate::memory;
 use crate::solver::generalized_alpha::StepState;
 
 use super::coupled::dot;
@@ -56,6 +57,18 @@ impl Channels {
             }
         }
         c
+    }
+
+    /// Room for `samples` records in every channel, before the run starts: a record that
+    /// cannot be held is an error then, not an abort mid-run.
+    pub(super) fn reserve(&mut self, samples: usize) -> Result<()> {
+        const RECORD: &str = "recorded channels";
+        memory::count(RECORD, samples, self.names.len() + 1)?;
+        memory::reserve(RECORD, &mut self.time, samples)?;
+        for values in &mut self.values {
+            memory::reserve(RECORD, values, samples)?;
+        }
+        Ok(())
     }
 
     /// The values of channel `name`.

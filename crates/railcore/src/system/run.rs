@@ -123,8 +123,9 @@ pub fn simulate_from(
     options: &RunOptions,
 ) -> Result<RunResult> {
     let clock = Instant::now();
-    let mut channels = Channels::layout(system.params.cars);
     let record_every = options.record_every.max(1);
+    let mut channels = Channels::layout(system.params.cars);
+    channels.reserve(options.n_steps / record_every + 1)?;
     let mut status = Status::Completed;
     let limit = system.params.derailment_lift;
     let outcome = integrate(

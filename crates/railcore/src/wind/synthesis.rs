@@ -29,6 +29,7 @@
 
 use crate::error::{Error, Result, all_finite, non_negative, positive};
 use crate::linalg::{self, Factor, FactorMethod};
+use crate::memory;
 use crate::rng::{self, Domain, Stream};
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -152,6 +153,9 @@ fn check_frequency_grid(name: &'static str, freqs: &[f64]) -> Result<()> {
 
 /// Upper bound on `n_steps`, so that a huge `duration/dt` is an error, not an abort.
 const MAX_STEPS: usize = 1 << 36;
+
+/// What the synthesized values are called in an allocation error.
+const FIELD: &str = "synthesized field (points × samples)";
 
 /// The output time grid: `n_steps` samples `t_p = p·dt`, `p = 0..n_steps` (s).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -867,7 +871,7 @@ fn inverse_per_point(
 ) -> Result<Vec<f64>> {
     let (p, n_steps) = (setup.n_points(), setup.sampling.n_steps);
     let fft = plan_inverse(setup.sampling.fft_len());
-    let mut values = vec![0.0; p * n_steps];
+    let mut values = memory::zeros(FIELD, memory::count(FIELD, p, n_steps)?)?;
     let mut rows: Vec<&mut [f64]> = values.chunks_mut(n_steps).collect();
     run_each(
         setup.pool.as_ref(),
@@ -934,7 +938,7 @@ fn single_index_markov(setup: &Setup<'_>, decay: f64) -> Result<Vec<f64>> {
         fill_amplitudes(setup.psd_of(0), setup.dn, 1, &mut amp);
         amp
     });
-    let mut values = vec![0.0; p * n_steps];
+    let mut values = memory::zeros(FIELD, memory::count(FIELD, p, n_steps)?)?;
     let mut rows: Vec<(usize, &mut [f64])> = values
         .chunks_mut(n_steps)
         .enumerate()
@@ -1336,7 +1340,7 @@ fn double_index(setup: &Setup<'_>, columns: &Columns<'_>) -> Result<Vec<f64>> {
     let (p, n_steps) = (setup.n_points(), setup.sampling.n_steps);
     let innovations = double_index_innovations(setup, columns)?;
     let fft = plan_inverse(p * setup.sampling.fft_len());
-    let mut values = vec![0.0; p * n_steps];
+    let mut values = memory::zeros(FIELD, memory::count(FIELD, p, n_steps)?)?;
     let mut rows: Vec<&mut [f64]> = values.chunks_mut(n_steps).collect();
     run_each(
         setup.pool.as_ref(),
