@@ -199,3 +199,79 @@ fn bad_states_are_rejected_by_name() {
     assert!(err.to_string().contains("rails.right.vz"), "{err}");
     assert!(c.static_approach(-1.0).is_err());
 }
+
+/// Flange contact with a large lateral slip (a wheelset sliding sideways at 3 m/s while it
+/// rolls at 30 m/s, about 10 % creepage), the wheelset's height set so that the rails carry
+/// 120 kN: under every creep law, each patch's tangential force is within the Coulomb limit
+/// μN and the wheels' vertical forces P are compressive. The linear law's creepage asks for
+/// several times μN; the limit caps it.
+#[test]
+fn creep_forces_stay_within_coulomb_and_p_is_never_tensile() {
+    use railcore::contact::CreepLaw;
+    use railcore::contact::fastsim::FastsimGrid;
+    for law in [
+        CreepLaw::Linear,
+        CreepLaw::ShenHedrickElkins,
+        CreepLaw::Fastsim(FastsimGrid::default()),
+    ] {
+        let params = ContactParams {
+            e: 2.0 * 82e9 * 1.28,
+            nu: 0.28,
+            creep_law: law,
+            ..Default::default()
+        };
+        let c = WheelsetContact::new(&s1002(), &uic60(), &params).unwrap();
+        let state = |z: f64| WheelsetState {
+            y: 7e-3,
+            z,
+            roll: 6e-3,
+            yaw: -0.017,
+            vy: 3.0,
+            speed: 30.0,
+            ..Default::default()
+        };
+        let load = |z: f64| c.evaluate(&state(z), &RailPair::default()).unwrap().force[2];
+        let (mut lo, mut hi) = (-5e-3, 5e-3); // deep in the rail, lifted off it
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if load(mid) > 120e3 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        let f = c.evaluate(&state(lo), &RailPair::default()).unwrap();
+        assert!((f.force[2] - 120e3).abs() < 1e3, "{law:?}: {}", f.force[2]);
+        let mut asked = 0.0_f64;
+        for p in f.left.patches.iter().chain(&f.right.patches) {
+            assert!(p.normal >= 0.0, "{law:?}: N = {}", p.normal);
+            let tangential = p.creep.fx.hypot(p.creep.fy);
+            // FASTSIM bounds each cell by μ p(x, y); its cells' pressures sum to N within 0.1 %.
+            let slack = if matches!(law, CreepLaw::Fastsim(_)) {
+                1e-3
+            } else {
+                1e-12
+            };
+            assert!(
+                tangential <= params.mu * p.normal * (1.0 + slack),
+                "{law:?}: |F_t| = {tangential} > μN = {}",
+                params.mu * p.normal
+            );
+            if p.active {
+                asked = asked.max(p.creepages.xi_y.abs());
+            }
+        }
+        assert!(
+            asked > 0.05,
+            "{law:?}: the case must be far into saturation, ξ_y = {asked}"
+        );
+        assert!(
+            f.left.patches[1].active,
+            "{law:?}: the left flange must touch"
+        );
+        assert!(
+            f.left.vertical > 0.0 && f.right.vertical >= 0.0,
+            "{law:?}: {f:?}"
+        );
+    }
+}

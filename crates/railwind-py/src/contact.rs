@@ -6,14 +6,14 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use railcore::contact::fastsim::{FastsimGrid, fastsim};
-use railcore::contact::kalker::{Creepages, coefficients, linear, shen_hedrick_elkins};
+use railcore::contact::fastsim::FastsimGrid;
+use railcore::contact::kalker::{Creepages, coefficients};
 use railcore::contact::profile::{Profile, ProfileKind, TextOptions};
 use railcore::contact::search::Placement;
 use railcore::contact::tables::TableGrid;
 use railcore::contact::{
-    ContactParams, CreepLaw, PatchForces, RailPair, RailState, WheelForces, WheelsetContact,
-    WheelsetState,
+    ContactParams, CreepLaw, EllipticPatch, PatchForces, RailPair, RailState, WheelForces,
+    WheelsetContact, WheelsetState,
 };
 
 use crate::{pick, to_py};
@@ -148,19 +148,17 @@ pub fn creep_forces(
     law: &str,
     grid: usize,
 ) -> PyResult<(f64, f64, f64)> {
-    #[derive(Clone, Copy)]
-    enum Law {
-        Linear,
-        She,
-        Fastsim,
-    }
+    let grid = FastsimGrid {
+        strips: grid,
+        cells: grid,
+    };
     let law = pick(
         "creep law",
         law,
         &[
-            ("linear", Law::Linear),
-            ("shen_hedrick_elkins", Law::She),
-            ("fastsim", Law::Fastsim),
+            ("linear", CreepLaw::Linear),
+            ("shen_hedrick_elkins", CreepLaw::ShenHedrickElkins),
+            ("fastsim", CreepLaw::Fastsim(grid)),
         ],
     )?;
     let check = |name: &'static str, v: f64| railcore::error::positive(name, v).map_err(to_py);
@@ -171,23 +169,7 @@ pub fn creep_forces(
     let k = coefficients(a / b, nu).map_err(to_py)?;
     let g = e / (2.0 * (1.0 + nu));
     let s = Creepages { xi_x, xi_y, spin };
-    let f = match law {
-        Law::Linear => linear(&k, g, a, b, &s),
-        Law::She => shen_hedrick_elkins(&linear(&k, g, a, b, &s), mu * n),
-        Law::Fastsim => fastsim(
-            &k,
-            g,
-            a,
-            b,
-            n,
-            mu,
-            &s,
-            FastsimGrid {
-                strips: grid.max(2),
-                cells: grid.max(2),
-            },
-        ),
-    };
+    let f = law.forces(&k, g, &EllipticPatch { a, b, normal: n }, mu, &s);
     Ok((f.fx, f.fy, f.mz))
 }
 

@@ -172,9 +172,40 @@ pub fn shen_hedrick_elkins(linear: &CreepForces, mu_n: f64) -> CreepForces {
     }
 }
 
+/// The Coulomb limit of the linear law: a resultant `F` above `μN` is scaled down to `μN`
+/// (both components and the spin moment by the same factor), since no contact transmits
+/// more. Below the limit the linear forces are kept as they are.
+pub fn coulomb_limit(linear: &CreepForces, mu_n: f64) -> CreepForces {
+    let f = linear.fx.hypot(linear.fy);
+    if f <= mu_n.max(0.0) {
+        return *linear;
+    }
+    let k = mu_n.max(0.0) / f;
+    CreepForces {
+        fx: k * linear.fx,
+        fy: k * linear.fy,
+        mz: k * linear.mz,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_coulomb_limit_caps_the_resultant_and_keeps_its_direction() {
+        let f = CreepForces {
+            fx: 3.0e4,
+            fy: -4.0e4,
+            mz: 10.0,
+        };
+        let capped = coulomb_limit(&f, 1.0e4);
+        assert!((capped.fx.hypot(capped.fy) - 1.0e4).abs() < 1e-9);
+        assert!((capped.fx / capped.fy - f.fx / f.fy).abs() < 1e-12);
+        assert!((capped.mz - 2.0).abs() < 1e-12);
+        assert_eq!(coulomb_limit(&f, 1.0e5), f);
+        assert_eq!(coulomb_limit(&f, 0.0), CreepForces::default());
+    }
 
     #[test]
     fn nodes_are_reproduced_exactly() {

@@ -40,6 +40,6 @@ pub mod wheelset;
 
 pub use profile::{Profile, ProfileKind, TextOptions};
 pub use wheelset::{
-    ContactParams, CreepLaw, PatchForces, RailPair, RailState, WheelForces, WheelsetContact,
-    WheelsetForces, WheelsetState,
+    ContactParams, CreepLaw, EllipticPatch, PatchForces, RailPair, RailState, WheelForces,
+    WheelsetContact, WheelsetForces, WheelsetState,
 };

@@ -21,7 +21,7 @@
 
 use super::fastsim::{FastsimGrid, fastsim};
 use super::hertz::{STEEL_E, STEEL_NU, contact_modulus};
-use super::kalker::{CreepForces, Creepages, linear, shen_hedrick_elkins};
+use super::kalker::{CreepForces, Creepages, coulomb_limit, linear, shen_hedrick_elkins};
 use super::profile::Profile;
 use super::search::{Placement, SidePair};
 use super::tables::{ContactTable, Patch, Patches, TableGrid, direct};
@@ -34,12 +34,42 @@ pub const MIN_SPEED: f64 = 0.01;
 /// The tangential contact model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum CreepLaw {
-    /// Kalker's linear theory, unsaturated (valid for small creepage only).
+    /// Kalker's linear theory (valid for small creepage), its resultant capped at the
+    /// Coulomb limit μN, beyond which no contact transmits force.
     Linear,
     /// Kalker's linear theory with Shen–Hedrick–Elkins saturation (the default).
     ShenHedrickElkins,
     /// Kalker's FASTSIM on the given grid.
     Fastsim(FastsimGrid),
+}
+
+/// A Hertz contact patch as the creep laws see it: semi-axes `a` (rolling) and `b`, m, and
+/// its normal force, N.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EllipticPatch {
+    pub a: f64,
+    pub b: f64,
+    pub normal: f64,
+}
+
+impl CreepLaw {
+    /// Creep forces on the wheel of `patch` for the creepages `s`, with Kalker's coefficients
+    /// `k`, shear modulus `g` (Pa) and friction `mu`.
+    pub fn forces(
+        &self,
+        k: &super::kalker::KalkerCoefficients,
+        g: f64,
+        patch: &EllipticPatch,
+        mu: f64,
+        s: &Creepages,
+    ) -> CreepForces {
+        let (a, b, n) = (patch.a, patch.b, patch.normal);
+        match *self {
+            CreepLaw::Linear => coulomb_limit(&linear(k, g, a, b, s), mu * n),
+            CreepLaw::ShenHedrickElkins => shen_hedrick_elkins(&linear(k, g, a, b, s), mu * n),
+            CreepLaw::Fastsim(grid) => fastsim(k, g, a, b, n, mu, s, grid),
+        }
+    }
 }
 
 /// Everything [`WheelsetContact::new`] needs besides the profiles (SI units).
@@ -422,14 +452,10 @@ impl WheelsetContact {
         n: f64,
         s: &Creepages,
     ) -> CreepForces {
-        let g = self.shear;
-        match self.params.creep_law {
-            CreepLaw::Linear => linear(k, g, a, b, s),
-            CreepLaw::ShenHedrickElkins => {
-                shen_hedrick_elkins(&linear(k, g, a, b, s), self.params.mu * n)
-            }
-            CreepLaw::Fastsim(grid) => fastsim(k, g, a, b, n, self.params.mu, s, grid),
-        }
+        let patch = EllipticPatch { a, b, normal: n };
+        self.params
+            .creep_law
+            .forces(k, self.shear, &patch, self.params.mu, s)
     }
 
     /// Vertical displacement `z` (m, negative = down) of the centred wheelset on nominal
