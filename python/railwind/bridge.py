@@ -5,7 +5,8 @@ its provenance), :meth:`Bridge.modes` (frequencies, mode types and shapes from t
 model's generalized eigen-solve) and the verification runs :func:`moving_load_response`
 (constant axle loads) and :func:`moving_sprung_mass_response` — thin conveniences over the
 general simulation: the same ``Model`` contract and generalized-α integrator in railcore.
-May touch :mod:`railwind._railcore` and :mod:`railwind._checks` only.
+May touch :mod:`railwind._railcore` and :mod:`railwind._checks` only; the parameters that the
+scenario's ``bridge`` section also holds take its ranges (:data:`SCENARIO_FIELDS`).
 
 >>> import railwind.bridge
 >>> b = railwind.bridge.Bridge(spans=1, span_length=32.0, E=3.45e10, I_vertical=10.947,
@@ -21,7 +22,6 @@ the left, z up; the loaded track's centre is ``track_offset`` to the left of the
 
 from __future__ import annotations
 
-import math
 import tomllib
 from dataclasses import asdict, dataclass, fields, replace
 from functools import cache
@@ -33,11 +33,41 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import finite_array, native, positive
+from railwind._checks import (
+    finite_array,
+    integer,
+    like_scenario,
+    native,
+    non_negative,
+    number,
+    pair,
+    positive,
+)
 from railwind.errors import ConfigError
 
 #: Standard gravity for the second-stage dead load's mass, m/s² [standard].
 GRAVITY = 9.81
+
+#: Parameters of :class:`Bridge` that the scenario's ``bridge`` section also holds: each is
+#: checked against the range of ``bridge.<name>`` there (damping_ratio in [0, 1), …).
+SCENARIO_FIELDS = frozenset(
+    {
+        "spans",
+        "span_length",
+        "elements_per_span",
+        "E",
+        "I_vertical",
+        "I_lateral",
+        "J_torsion",
+        "mass_per_length",
+        "damping_ratio",
+        "cutoff_hz",
+        "track_offset",
+    }
+)
+
+#: The pairs among the parameters and the names of their parts.
+PAIRS = {"rayleigh_frequencies": ("f1", "f2"), "pier_stiffness": ("vertical", "lateral")}
 
 
 @cache
@@ -83,6 +113,7 @@ class Modes:
 
     def table(self, span: int = 0) -> list[dict[str, Any]]:
         """The mode table of one span: mode number, frequency (Hz), type, half-waves, ζ."""
+        span = integer("span", span, ge=0, lt=max(self.span, default=0) + 1)
         return [
             {
                 "mode": i + 1,
@@ -93,6 +124,20 @@ class Modes:
             }
             for i, j in enumerate(k for k, s in enumerate(self.span) if s == span)
         ]
+
+
+def _checked(name: str, value: Any) -> Any:
+    """A parameter of :class:`Bridge` checked: the scenario's range for those it holds,
+    finite for the rail height, finite and > 0 for the rest."""
+    if name in PAIRS:
+        parts = PAIRS[name]
+        a, b = pair(name, value, parts)
+        return (positive(f"{name}.{parts[0]}", a), positive(f"{name}.{parts[1]}", b))
+    if name in SCENARIO_FIELDS:
+        return like_scenario(name, value, f"bridge.{name}")
+    if name == "rail_height":
+        return number(name, value)
+    return positive(name, value)
 
 
 @dataclass(frozen=True)
@@ -136,29 +181,8 @@ class Bridge:
     def __post_init__(self) -> None:
         for f in fields(self):
             value = getattr(self, f.name)
-            if value is None:
-                continue
-            if f.name in ("rayleigh_frequencies", "pier_stiffness"):
-                pair = tuple(value)
-                if len(pair) != 2:
-                    raise ConfigError(f"{f.name} must be a pair of numbers, got {value!r}")
-                names = (
-                    ("f1", "f2") if f.name == "rayleigh_frequencies" else ("vertical", "lateral")
-                )
-                pair = tuple(positive(f"{f.name}.{n}", v) for n, v in zip(names, pair, strict=True))
-                object.__setattr__(self, f.name, pair)
-            elif f.name in ("spans", "elements_per_span"):
-                if not isinstance(value, int) or isinstance(value, bool) or value < 1:
-                    raise ConfigError(f"{f.name} must be an integer >= 1, got {value!r}")
-            elif f.name in ("damping_ratio", "track_offset", "rail_height"):
-                v = float(value)
-                if not math.isfinite(v) or (f.name == "damping_ratio" and v < 0.0):
-                    raise ConfigError(
-                        f"{f.name} must be finite (and >= 0 for ratios), got {value!r}"
-                    )
-                object.__setattr__(self, f.name, v)
-            else:
-                object.__setattr__(self, f.name, positive(f.name, value))
+            if value is not None:
+                object.__setattr__(self, f.name, _checked(f.name, value))
 
     @classmethod
     def from_config(cls, config: dict[str, Any] | str | Path) -> Bridge:
@@ -169,6 +193,8 @@ class Bridge:
                 config = tomllib.loads(Path(config).read_text(encoding="utf-8"))
             except (OSError, tomllib.TOMLDecodeError) as error:
                 raise ConfigError(f"bridge config {str(config)!r}: {error}") from None
+        if not isinstance(config, dict):
+            raise ConfigError(f"bridge config must be a dict or a file, got {config!r}")
         names = {f.name for f in fields(cls)}
         unknown = sorted(set(config) - names)
         if unknown:
@@ -229,19 +255,29 @@ class Bridge:
 
 
 def _steps(dt: float, duration: float) -> int:
-    return max(1, round(positive("duration", duration) / positive("dt", dt)))
+    """Steps of ``dt`` in ``duration``: at least one."""
+    dt = like_scenario("dt", dt, "solver.dt")
+    duration = positive("duration", duration)
+    if duration < dt:
+        raise ConfigError(f"duration = {duration!r} s is shorter than one step, dt = {dt!r} s")
+    return round(duration / dt)
 
 
 def _integrator(rho_inf: float, rel_tol: float, max_iterations: int) -> dict[str, Any]:
-    rho = float(rho_inf)
-    if not (0.0 <= rho <= 1.0):
-        raise ConfigError(f"rho_inf must be in [0, 1], got {rho_inf!r}")
-    if int(max_iterations) < 1:
-        raise ConfigError(f"max_iterations must be >= 1, got {max_iterations!r}")
+    """The generalized-α settings, in the ranges of the scenario's solver section."""
     return {
-        "rho_inf": rho,
-        "rel_tol": positive("rel_tol", rel_tol),
-        "max_iterations": int(max_iterations),
+        "rho_inf": like_scenario("rho_inf", rho_inf, "solver.rho_inf"),
+        "rel_tol": like_scenario("rel_tol", rel_tol, "solver.tolerance"),
+        "max_iterations": like_scenario("max_iterations", max_iterations, "solver.max_iterations"),
+    }
+
+
+def _run_settings(speed: float, x0: float, span: int | None) -> dict[str, Any]:
+    """Speed, start and reported span of a run, in the ranges of the scenario."""
+    return {
+        "speed": like_scenario("speed", speed, "run.speed"),
+        "x0": number("x0", x0),
+        "span": None if span is None else like_scenario("span", span, "output.report_span"),
     }
 
 
@@ -270,7 +306,7 @@ def moving_load_response(
     ``midspan_lateral_disp`` (m). Raises :class:`~railwind.ConfigError` on bad input and
     :class:`~railwind.SolverError` if the integration fails.
     """
-    p = finite_array("loads", np.atleast_1d(np.asarray(loads, dtype=np.float64)))
+    p = np.atleast_1d(finite_array("loads", loads))
     if axle_offsets is None:
         if p.size != 1:
             raise ConfigError(f"axle_offsets is required with {p.size} loads")
@@ -279,16 +315,18 @@ def moving_load_response(
         offsets = finite_array("axle_offsets", np.atleast_1d(axle_offsets), non_negative=True)
         if offsets.shape != p.shape:
             raise ConfigError(f"axle_offsets has shape {offsets.shape}, loads {p.shape}")
+    run = _run_settings(speed, x0, span)
+    n_steps = _steps(dt, duration)
     return native(
         _railcore.moving_load_response,
-        bridge.resolved(),
+        _bridge(bridge).resolved(),
         offsets.ravel(),
         p.ravel(),
-        positive("speed", speed),
-        positive("dt", dt),
-        _steps(dt, duration),
-        x0=float(x0),
-        span=span,
+        run["speed"],
+        float(dt),
+        n_steps,
+        x0=run["x0"],
+        span=run["span"],
         **_integrator(rho_inf, rel_tol, max_iterations),
     )
 
@@ -318,20 +356,28 @@ def moving_sprung_mass_response(
     Returns the channels of :func:`moving_load_response` plus ``vehicle_disp`` (m, of the
     sprung mass from the unloaded spring) and ``vehicle_acc`` (m/s²).
     """
+    run = _run_settings(speed, x0, span)
+    n_steps = _steps(dt, duration)
     return native(
         _railcore.sprung_mass_response,
-        bridge.resolved(),
+        _bridge(bridge).resolved(),
         positive("mass", mass),
         positive("stiffness", stiffness),
-        positive("speed", speed),
-        positive("dt", dt),
-        _steps(dt, duration),
-        damping=float(damping),
+        run["speed"],
+        float(dt),
+        n_steps,
+        damping=non_negative("damping", damping),
         unsprung_mass=None if unsprung_mass is None else positive("unsprung_mass", unsprung_mass),
         contact_stiffness=None
         if contact_stiffness is None
         else positive("contact_stiffness", contact_stiffness),
-        x0=float(x0),
-        span=span,
+        x0=run["x0"],
+        span=run["span"],
         **_integrator(rho_inf, rel_tol, max_iterations),
     )
+
+
+def _bridge(bridge: object) -> Bridge:
+    if not isinstance(bridge, Bridge):
+        raise ConfigError(f"bridge must be a railwind.bridge.Bridge, got {type(bridge).__name__}")
+    return bridge

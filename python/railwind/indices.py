@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railwind._checks import choice, finite_array, positive
+from railwind._checks import choice, finite_array, number, pair, positive
 from railwind.errors import ConfigError
 
 SPERLING_BAND = (0.5, 40.0)
@@ -52,7 +52,7 @@ def sperling_weight(f: ArrayLike, direction: str) -> NDArray[np.float64]:
     lateral: 0.8 f² (0.5–5.4 Hz), 650/f² (5.4–26 Hz), 1 (> 26 Hz).
     """
     choice("direction", direction, ("lateral", "vertical"))
-    f = np.asarray(f, dtype=np.float64)
+    f = finite_array("f", f, non_negative=True)
     low, gain_low, mid = (5.9, 0.325, 20.0) if direction == "vertical" else (5.4, 0.8, 26.0)
     # the standard's rounded constants: near-continuous at the corners (11.3 vs 11.5, 23.3 vs 22.3)
     gain_mid = 400.0 if direction == "vertical" else 650.0
@@ -83,7 +83,8 @@ def sperling_segments(
             f"segment = {segment!r} s must hold between 2 samples and the whole record "
             f"({a.size} samples at fs = {fs} Hz)"
         )
-    f_lo, f_hi = (positive("band[0]", band[0]), positive("band[1]", band[1]))
+    low, high = pair("band", band, ("low", "high"))
+    f_lo, f_hi = positive("band[0]", low), positive("band[1]", high)
     if f_hi <= f_lo:
         raise ConfigError(f"band = {band!r} must be increasing")
     count = a.size // n_seg
@@ -186,8 +187,7 @@ LIMITS: dict[str, Limit] = {
 
 def sperling_grade(w: float) -> str:
     """Ride quality of a passenger car from its Sperling index (GB 5599)."""
-    if not np.isfinite(w) or w < 0.0:
-        raise ConfigError(f"Sperling index must be finite and >= 0, got {w!r}")
+    w = number("Sperling index", w, ge=0.0)
     if w < 2.5:
         return "excellent"
     if w < 2.75:
@@ -204,8 +204,8 @@ def assess(values: dict[str, float]) -> dict[str, dict[str, object]]:
         if name not in LIMITS:
             raise ConfigError(f"no limit for index {name!r}; known: {', '.join(LIMITS)}")
         limit = LIMITS[name]
-        passed = bool(value <= limit.value)
-        out[name] = {"value": float(value), "limit": limit.value, "pass": passed}
+        v = number(name, value)
+        out[name] = {"value": v, "limit": limit.value, "pass": v <= limit.value}
     return out
 
 

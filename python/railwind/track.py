@@ -3,8 +3,10 @@ spectra over a configurable wavelength band, measured profiles from CSV files, a
 evaluation (value and x-derivative, per rail) anywhere along the track.
 
 Owns :func:`irregularities`, :func:`read_csv`, :func:`psd` and :class:`Irregularity`. May
-touch :mod:`railwind._railcore` and :mod:`railwind._checks` only. The rails also follow the
-bridge deck (:mod:`railwind.bridge`); off the bridge the approach track is rigid.
+touch :mod:`railwind._railcore` and :mod:`railwind._checks` only; the seed and the band take
+the ranges of the scenario's ``run.seed`` and ``track.wavelength_min``/``_max``. The rails
+also follow the bridge deck (:mod:`railwind.bridge`); off the bridge the approach track is
+rigid.
 
 >>> import railwind.track
 >>> irr = railwind.track.irregularities(-100.0, 500.0, seed=1, level="low")
@@ -24,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import choice, finite_array, native, positive
+from railwind._checks import choice, finite_array, like_scenario, native, number, positive
 from railwind.errors import ConfigError
 
 LEVELS = ("low", "high")
@@ -65,6 +67,7 @@ class Irregularity:
     def components(self, b: float = 0.75) -> dict[str, NDArray[np.float64]]:
         """The four components: vertical profile and alignment (rail means, m), cross-level
         (height difference / 2b, rad) and gauge (lateral difference, m); ``b`` in m."""
+        b = positive("b", b)
         return {
             "vertical": 0.5 * (self.left_vertical + self.right_vertical),
             "alignment": 0.5 * (self.left_lateral + self.right_lateral),
@@ -86,23 +89,42 @@ def irregularities(
 ) -> Irregularity:
     """A seeded sample of the German ``level`` ("low"/"high") spectra over [x_start, x_end]
     (m), wavelengths ``lambda_min``–``lambda_max`` (m), sampled every ``dx`` (default
-    λ_min/16). ``period`` (m, default twice the stretch) is the repeat length of the sum of
-    cosines. The same seed always gives the same track."""
+    λ_min/16; at most λ_min/2, beyond which the shortest wavelengths alias onto longer ones).
+    ``period`` (m, default twice the stretch) is the repeat length of the sum of cosines. The
+    same seed always gives the same track."""
     choice("level", level, LEVELS)
-    if not isinstance(seed, int) or seed < 0:
-        raise ConfigError(f"seed must be an integer >= 0, got {seed!r}")
+    x0, x1 = number("x_start", x_start), number("x_end", x_end)
+    if x1 <= x0:
+        raise ConfigError(f"x_end = {x_end!r} m must exceed x_start = {x_start!r} m")
+    band = _band(lambda_min, lambda_max)
+    if dx is not None and positive("dx", dx) > band[0] / 2:
+        raise ConfigError(
+            f"dx = {dx!r} m must be at most lambda_min / 2 = {band[0] / 2!r} m: a coarser "
+            "spacing aliases the shortest wavelengths"
+        )
     x = native(
         _railcore.track_irregularities,
-        float(x_start),
-        float(x_end),
-        seed,
+        x0,
+        x1,
+        like_scenario("seed", seed, "run.seed"),
         level=level,
-        lambda_min=positive("lambda_min", lambda_min),
-        lambda_max=positive("lambda_max", lambda_max),
-        dx=None if dx is None else positive("dx", dx),
+        lambda_min=band[0],
+        lambda_max=band[1],
+        dx=None if dx is None else float(dx),
         period=0.0 if period is None else positive("period", period),
     )
     return Irregularity(*x)
+
+
+def _band(lambda_min: float, lambda_max: float) -> tuple[float, float]:
+    """The wavelength band, in the ranges of the scenario's wavelength_min and _max."""
+    low = like_scenario("lambda_min", lambda_min, "track.wavelength_min")
+    high = like_scenario("lambda_max", lambda_max, "track.wavelength_max")
+    if high <= low:
+        raise ConfigError(
+            f"lambda_max = {lambda_max!r} m must exceed lambda_min = {lambda_min!r} m"
+        )
+    return low, high
 
 
 def read_csv(path: str | Path) -> Irregularity:

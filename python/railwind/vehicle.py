@@ -6,6 +6,7 @@ suspension (axle-box springs in three directions, vertical dampers) and the seco
 (air springs in three directions, vertical and lateral dampers, yaw dampers with blow-off,
 anti-roll bars, traction rods, lateral bump stops with clearance). The mechanics live in the
 Rust core (``railcore::vehicle``); this module validates the parameters and presents results.
+Speed and friction take the ranges of the scenario's ``run.speed`` and ``track.friction``.
 
 Axes: x forward, y to the left, z up; heights from the top of the rail. SI units throughout.
 
@@ -31,10 +32,12 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from railwind import _railcore
-from railwind._checks import choice, native
+from railwind._checks import choice, integer, like_scenario, native, pair, positive
 from railwind.errors import ConfigError
 
 SUPPORTS = ("rigid", "hertz", "free")
+#: Degrees of freedom of the car: 5 per body, or 6 with longitudinal motion.
+DOFS = (35, 42)
 BODIES = (
     "carbody",
     "bogie1",
@@ -54,12 +57,13 @@ class _Section(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
 
 
+# strict: a number, not a bool or a string that pydantic would otherwise convert
 def _pos(description: str) -> Any:
-    return Field(gt=0, allow_inf_nan=False, description=description)
+    return Field(gt=0, allow_inf_nan=False, strict=True, description=description)
 
 
 def _nonneg(description: str) -> Any:
-    return Field(ge=0, allow_inf_nan=False, description=description)
+    return Field(ge=0, allow_inf_nan=False, strict=True, description=description)
 
 
 class CarBody(_Section):
@@ -290,14 +294,14 @@ def _params(params: VehicleParams | None) -> dict[str, float]:
 
 
 def _dofs(dofs: int) -> int:
-    if dofs not in (35, 42):
+    if integer("dofs", dofs) not in DOFS:
         raise ConfigError(f"dofs must be 35 or 42, got {dofs!r}")
-    return dofs
+    return int(dofs)
 
 
-def _hold(hold: tuple[str, ...] | list[str]) -> list[str]:
+def _hold(hold: str | tuple[str, ...] | list[str]) -> list[str]:
     out: list[str] = []
-    for name in hold:
+    for name in (hold,) if isinstance(hold, str) else hold:
         choice("body to hold", name, (*BODIES, *BODY_GROUPS))
         out += BODY_GROUPS.get(name, (name,))
     return out
@@ -316,7 +320,8 @@ def modes(
     linearized Hertz spring under each wheel, Zhai's formula at the static wheel load, with
     the wheelsets' longitudinal, lateral, spin and yaw motion held: a stand-in for the
     linearized contact) or ``"free"`` (no support: the rigid-body modes appear at 0 Hz).
-    ``hold``: bodies held in addition (``"carbody"``, ``"bogie1"``, ``"bogies"``, …).
+    ``hold``: bodies held in addition (``"carbody"``, ``"bogie1"``, ``"bogies"``, …; one name
+    or several).
     ``params`` defaults to :meth:`VehicleParams.crh3`.
     """
     choice("support", support, SUPPORTS)
@@ -381,7 +386,10 @@ def _on_track_args(
     choice("profiles", profiles, pairs)
     wheel, rail = (getattr(Profile, name)() for name in pairs[profiles])
     flat = _params(params)
-    contact = {"friction": float(friction), "r0": flat["wheelset.radius"]}
+    contact = {
+        "friction": like_scenario("friction", friction, "track.friction"),
+        "r0": flat["wheelset.radius"],
+    }
     return flat, _dofs(dofs), wheel._native(), rail._native(), contact
 
 
@@ -402,10 +410,9 @@ def modes_on_track(
     Table 3. ``profiles``: ``"s1002_uic60"`` or ``"lma_60n"``; ``friction``: μ.
     ``params`` defaults to :meth:`VehicleParams.crh3`.
     """
-    if not speed > 0:
-        raise ConfigError(f"speed must be > 0 m/s, got {speed!r}")
+    speed = like_scenario("speed", speed, "run.speed")
     args = _on_track_args(params, dofs, profiles, friction)
-    freq, natural, zeta, names, energy = native(_railcore.modes_on_track, *args, float(speed))
+    freq, natural, zeta, names, energy = native(_railcore.modes_on_track, *args, speed)
     groups = ("carbody", "bogies", "wheelsets")
     return [
         TrackMode(
@@ -434,14 +441,19 @@ def linear_critical_speed(
     its damping (scanned in steps of ``step``, then bisected to ``tol``), as
     ``{"speed", "mode", "frequency"}`` (m/s, name, Hz), or ``None`` if every mode stays
     damped up to ``speeds[1]``."""
+    low, high = pair("speeds", speeds, ("low", "high"))
+    low = like_scenario("speeds.low", low, "run.speed")
+    high = like_scenario("speeds.high", high, "run.speed")
+    if high <= low:
+        raise ConfigError(f"speeds = {speeds!r} m/s must be increasing")
     args = _on_track_args(params, dofs, profiles, friction)
     found = native(
         _railcore.linear_critical_speed_on_track,
         *args,
-        float(speeds[0]),
-        float(speeds[1]),
-        float(step),
-        float(tol),
+        low,
+        high,
+        positive("step", step),
+        positive("tol", tol),
     )
     if found is None:
         return None

@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railwind._checks import finite_array
+from railwind._checks import choice, finite_array, integer
 from railwind.errors import ConfigError
 
 METHODS = ("en15302", "harmonic")
@@ -50,6 +50,8 @@ def equivalent_conicity(
     docstring). ``points``: quadrature points over one half-wave. Amplitudes whose motion
     leaves the tabulated y are rejected.
     """
+    choice("method", method, METHODS)
+    points = integer("points", points, ge=1)
     ys, dr = finite_array("y", y), finite_array("delta_r", delta_r)
     if ys.shape != dr.shape or ys.ndim != 1 or ys.size < 3 or np.any(np.diff(ys) <= 0):
         raise ConfigError("y and delta_r must be 1-D of equal length, y strictly increasing")
@@ -61,9 +63,7 @@ def equivalent_conicity(
         )
     if method == "harmonic":
         return _harmonic(ys, dr, amps, points)
-    if method == "en15302":
-        return _en15302(ys, dr, amps, points)
-    raise ConfigError(f"method must be one of {METHODS}, got {method!r}")
+    return _en15302(ys, dr, amps, points)
 
 
 def _harmonic(ys, dr, amps, points):

@@ -6,6 +6,8 @@ Track axes: y to the left (a shift y > 0 moves the wheelset towards the left rai
 ``delta_r = r_left − r_right`` grows with y. Defaults: gauge 1.435 m measured 14 mm below the
 rail top, rail inclination 1:40, flange-back distance 1.360 m, flange back 70 mm from the
 taping line, r0 = 0.46 m (see ``railcore::contact::ContactParams`` for their provenance).
+Gauge and inclination take the ranges of the scenario's ``track.gauge`` and
+``track.inclination``.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import finite_array, native, positive
+from railwind._checks import finite_array, like_scenario, native, number, positive
 from railwind.contact.conicity import equivalent_conicity
 from railwind.contact.profiles import Profile
 from railwind.errors import ConfigError
@@ -69,7 +71,7 @@ def geometry(
     rail = _profile("rail", rail, "rail")
     ys = finite_array("y", y)
     if roll is not None:
-        roll = float(finite_array("roll", roll))
+        roll = number("roll", roll)
     out = native(
         _railcore.geometry_sweep,
         wheel._native(),
@@ -77,11 +79,11 @@ def geometry(
         rail._native(),
         ys.ravel(),
         roll,
-        positive("gauge", gauge),
+        like_scenario("gauge", gauge, "track.gauge"),
         positive("gauge_depth", gauge_depth),
-        float(finite_array("inclination", inclination)),
+        like_scenario("inclination", inclination, "track.inclination"),
         positive("flange_back_distance", flange_back_distance),
-        float(finite_array("flange_back_position", flange_back_position)),
+        number("flange_back_position", flange_back_position),
         positive("r0", r0),
         positive("r0_right", r0 if r0_right is None else r0_right),
     )

@@ -19,7 +19,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from railwind import _railcore
-from railwind._checks import choice, native
+from railwind._checks import choice, finite_array, flag, native, number, positive
+from railwind.errors import ConfigError
 
 KINDS = ("wheel", "rail")
 
@@ -40,6 +41,15 @@ class Profile:
     """Rail only: tangent of the inclination already built into the points."""
     name: str = ""
     """Where the points came from."""
+
+    def __post_init__(self) -> None:
+        choice("kind", self.kind, KINDS)
+        y, z = finite_array("y", self.y), finite_array("z", self.z)
+        if y.ndim != 1 or y.shape != z.shape:
+            raise ConfigError(f"y and z must be 1-D of equal length, got {y.shape} and {z.shape}")
+        object.__setattr__(self, "y", y)
+        object.__setattr__(self, "z", z)
+        object.__setattr__(self, "inclination", number("inclination", self.inclination, ge=0.0))
 
     @classmethod
     def _from_native(cls, data) -> Profile:
@@ -73,10 +83,10 @@ class Profile:
                 _railcore.profile_read,
                 str(path),
                 kind,
-                scale,
-                z_up,
-                mirror_y,
-                inclination,
+                positive("scale", scale),
+                flag("z_up", z_up),
+                flag("mirror_y", mirror_y),
+                number("inclination", inclination, ge=0.0),
             )
         )
 

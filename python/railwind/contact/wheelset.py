@@ -21,8 +21,15 @@ from typing import Any
 import numpy as np
 
 from railwind import _railcore
-from railwind._checks import choice, native, positive
-from railwind.contact.creep import E_STEEL, LAWS, MU_DEFAULT, NU_STEEL
+from railwind._checks import choice, flag, like_scenario, native, number, positive
+from railwind.contact.creep import (
+    E_STEEL,
+    LAWS,
+    MU_DEFAULT,
+    NU_STEEL,
+    fastsim_grid,
+    friction,
+)
 from railwind.contact.geometry import (
     FLANGE_BACK_DISTANCE,
     FLANGE_BACK_POSITION,
@@ -60,9 +67,11 @@ class WheelsetContact:
 
     ``params`` (SI units; defaults in :data:`DEFAULTS`): ``gauge``, ``gauge_depth``,
     ``inclination``, ``flange_back_distance``, ``flange_back_position``, ``r0``, ``E``,
-    ``nu``, ``mu`` (friction), ``creep_law`` (``"shen_hedrick_elkins"``, ``"linear"``,
-    ``"fastsim"``), ``fastsim_grid`` (strips and cells), ``tables`` (False: direct search at
-    every evaluation).
+    ``nu``, ``mu`` (friction, (0, 1]), ``creep_law`` (``"shen_hedrick_elkins"``,
+    ``"linear"``, ``"fastsim"``), ``fastsim_grid`` (strips and cells, at least
+    :data:`~railwind.contact.creep.MIN_FASTSIM_GRID`), ``tables`` (False: direct search at
+    every evaluation). Gauge, inclination and friction take the ranges of the scenario's
+    ``track`` section.
     """
 
     def __init__(self, wheel: Profile, rail: Profile, **params: Any):
@@ -72,13 +81,16 @@ class WheelsetContact:
                 f"unknown contact parameter {unknown[0]!r}; expected one of {sorted(DEFAULTS)}"
             )
         p = {**DEFAULTS, **params}
-        for key in ("gauge", "gauge_depth", "flange_back_distance", "r0", "E"):
+        for key in ("gauge_depth", "flange_back_distance", "r0", "E"):
             p[key] = positive(key, p[key])
-        for key in ("inclination", "flange_back_position", "nu", "mu"):
-            p[key] = _finite(key, p[key])
+        for key in ("gauge", "inclination"):
+            p[key] = like_scenario(key, p[key], f"track.{key}")
+        p["flange_back_position"] = number("flange_back_position", p["flange_back_position"])
+        p["nu"] = number("nu", p["nu"])  # the core checks its range
+        p["mu"] = friction("mu", p["mu"])
         choice("creep_law", p["creep_law"], LAWS)
-        p["fastsim_grid"] = int(positive("fastsim_grid", p["fastsim_grid"]))
-        p["tables"] = bool(p["tables"])
+        p["fastsim_grid"] = fastsim_grid("fastsim_grid", p["fastsim_grid"])
+        p["tables"] = flag("tables", p["tables"])
         self.params = p
         self.wheel = _profile("wheel", wheel, "wheel")
         self.rail = _profile("rail", rail, "rail")
@@ -121,8 +133,8 @@ class WheelsetContact:
         ``b``, ``position``, ``normal_direction``, ``force``).
         """
         given = (y, z, roll, yaw, vy, vz, roll_rate, yaw_rate, spin_perturbation)
-        state = [_finite(name, v) for name, v in zip(STATE, given, strict=True)]
-        state.append(_finite("speed", speed))
+        state = [number(name, v) for name, v in zip(STATE, given, strict=True)]
+        state.append(number("speed", speed))  # the core names a negative one
         out = native(self._core.evaluate, state, _rails(rails))
         for side in ("left", "right"):
             wheel = out[side]
@@ -135,26 +147,25 @@ class WheelsetContact:
         return out
 
 
-def _finite(name: str, value: Any) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ConfigError(f"{name} must be a number, got {value!r}") from None
-    if not np.isfinite(v):
-        raise ConfigError(f"{name} must be finite, got {value!r}")
-    return v
-
-
 def _rails(rails: dict[str, dict[str, float]] | None) -> list[list[float]]:
-    rails = rails or {}
+    rails = _mapping("rails", rails)
     unknown = sorted(set(rails) - {"left", "right"})
     if unknown:
         raise ConfigError(f"rails has an unknown side {unknown[0]!r}; expected 'left', 'right'")
     out = []
     for side in ("left", "right"):
-        given = rails.get(side) or {}
+        given = _mapping(f"rails.{side}", rails.get(side))
         bad = sorted(set(given) - set(RAIL))
         if bad:
             raise ConfigError(f"rails.{side} has an unknown key {bad[0]!r}; expected {RAIL}")
-        out.append([_finite(f"rails.{side}.{k}", given.get(k, 0.0)) for k in RAIL])
+        out.append([number(f"rails.{side}.{k}", given.get(k, 0.0)) for k in RAIL])
     return out
+
+
+def _mapping(name: str, value: Any) -> dict:
+    """``value`` as a dict (``None``: empty)."""
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        raise ConfigError(f"{name} must be a dict, got {value!r}")
+    return value

@@ -13,10 +13,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from railwind._checks import choice, positive
+from railwind._checks import SEED_LIMIT, choice, finite_array, integer, number
 from railwind.errors import ConfigError
-from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, static_loads
-from railwind.wind.spectra import DEFAULT_DECAY
+from railwind.wind.forces import AXES, CarAerodynamics, buffeting_gains, check_car, static_loads
+from railwind.wind.spectra import DEFAULT_DECAY, flow_value
 from railwind.wind.synthesis import car_load_processes
 
 
@@ -50,11 +50,11 @@ def car_wind_loads(
     (physics §7.1). Returns ``time``, ``side``, ``lift``, ``roll`` and the processes ``u``, ``w``.
     """
     choice("axes", axes, AXES)
-    car = CarAerodynamics() if car is None else car
+    car = CarAerodynamics() if car is None else check_car(car)
     arm = moment_arm(cg_height, reference_height)
     processes = car_load_processes(
         U=U,
-        V=positive("V", V),
+        V=V,
         z=z,
         dt_w=dt_w,
         duration=duration,
@@ -65,7 +65,7 @@ def car_wind_loads(
         fit=fit,
         terrain=terrain,
         C=C,
-        car=car_index,
+        car=integer("car_index", car_index, ge=0, lt=SEED_LIMIT // 2),
     )
     u, w = processes["u"], processes["w"]
     loads = quasi_steady_loads(car, U, axes, u, w, arm)
@@ -74,10 +74,7 @@ def car_wind_loads(
 
 def moment_arm(cg_height: float, reference_height: float) -> float:
     """``h_CG − h_ref`` (m), the arm that carries the coefficients' moment to the CG."""
-    arm = float(cg_height) - float(reference_height)
-    if not np.isfinite(arm):
-        raise ConfigError(f"cg_height − reference_height must be finite, got {arm!r}")
-    return arm
+    return number("cg_height", cg_height) - number("reference_height", reference_height)
 
 
 def quasi_steady_loads(
@@ -93,6 +90,9 @@ def quasi_steady_loads(
     (physics §7.1, §7.4), the moment carried by ``M_CG = M_ref − F_y·arm``."""
     mean = static_loads(car, U)
     gains = buffeting_gains(car, U, axes)
+    u, w, arm = finite_array("u", u), finite_array("w", w), number("arm", arm)
+    if u.shape != w.shape:
+        raise ConfigError(f"u has shape {u.shape} but w has shape {w.shape}")
     loads = {name: mean[name] + g_u * u + g_w * w for name, (g_u, g_w) in gains.items()}
     loads["roll"] = loads["roll"] - loads["side"] * arm
     return loads
@@ -107,7 +107,13 @@ def car_wind_load_variance(
 ) -> dict[str, float]:
     """Target variance (N², N²m²) of each buffeting load from the line spectra that
     :func:`car_load_processes` synthesized: ``g_u² Σ S_u Δn + g_w² Σ S_w Δn`` (ũ, w̃ independent)."""
-    car = CarAerodynamics() if car is None else car
+    car = CarAerodynamics() if car is None else check_car(car)
+    missing = sorted({"n", "psd_u", "psd_w"} - set(processes))
+    if missing:
+        raise ConfigError(f"processes lacks {missing}: give the output of car_load_processes")
+    if len(processes["n"]) < 2:
+        raise ConfigError("processes['n'] must hold at least 2 lines")
+    U = flow_value("U", U)
     dn = float(processes["n"][1] - processes["n"][0])
     var_u = float(np.sum(processes["psd_u"]) * dn)
     var_w = float(np.sum(processes["psd_w"]) * dn)

@@ -14,17 +14,17 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from railwind._checks import positive
+from railwind._checks import finite_array, integer, number
 from railwind.errors import ConfigError
 from railwind.wind.coherence import running_coherence
+from railwind.wind.spectra import flow_value
 
 
 def load_points(count: int, L: float) -> NDArray[np.float64]:
     """Positions (m, from the car's centre, + forward) of ``count`` segment centres of a car of
     length ``L``."""
-    if int(count) != count or count < 1:
-        raise ConfigError(f"points must be a positive integer, got {count!r}")
-    L = positive("L", L)
+    count = integer("points", count, ge=1)
+    L = flow_value("L", L)
     return (np.arange(count) + 0.5) * L / count - L / 2
 
 
@@ -35,7 +35,7 @@ def discrete_scf(
     discrete load points realise (→ J² of eq 16 as N → ∞). ``flow``: terrain, C, form."""
     x = load_points(points, L)
     gaps = np.abs(x[:, None] - x[None, :])
-    n_arr = np.atleast_1d(np.asarray(n, dtype=np.float64))
+    n_arr = np.atleast_1d(finite_array("n", n, non_negative=True))
     coh = running_coherence(component, n_arr[:, None, None], gaps[None], U=U, V=V, z=z, L=L, **flow)
     return coh.mean(axis=(1, 2))
 
@@ -58,12 +58,11 @@ def point_resultant(
     (h_CG − h_ref) Σ F_y,i`` (physics §7.1), ``yaw = Σ (x_i − x_CG) F_y,i``, ``pitch = Σ (x_i −
     x_CG) F_z,i``.
     """
-    arm = float(cg_height) - float(reference_height)
-    if not np.isfinite(arm) or not np.isfinite(cg_x):
-        raise ConfigError(
-            f"cg_height − reference_height and cg_x must be finite, got {arm!r}, {cg_x!r}"
-        )
-    lever = (np.asarray(loads["x"], dtype=np.float64) - float(cg_x))[:, None]
+    arm = number("cg_height", cg_height) - number("reference_height", reference_height)
+    missing = sorted({"x", "time", "side", "lift", "roll"} - set(loads))
+    if missing:
+        raise ConfigError(f"loads lacks {missing}")
+    lever = (finite_array("loads['x']", loads["x"]) - number("cg_x", cg_x))[:, None]
     side, lift = loads["side"].sum(axis=0), loads["lift"].sum(axis=0)
     return {
         "time": loads["time"],

@@ -33,9 +33,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize_scalar
 
-from railwind._checks import choice, finite_array, positive
+from railwind._checks import choice, finite_array, integer, number, pair, positive
 from railwind.errors import ConfigError
-from railwind.wind.spectra import DEFAULT_DECAY, running_cross_spectrum
+from railwind.wind.spectra import DEFAULT_DECAY, flow_values, running_cross_spectrum
 
 FORMS = ("cospectrum", "magnitude", "exponential", "polynomial")
 
@@ -112,9 +112,26 @@ def _fit_settings(fit: str, dx_ref: float | None, x_range, y_range) -> None:
         )
     if fit == "magnitude" and y_range is not None:
         raise ConfigError("y_range sets the fit to the SCF, fit='cospectrum'")
+    if dx_ref is not None:
+        positive("dx_ref", dx_ref)
 
 
-@lru_cache(maxsize=256)
+def _fit_range(name: str, value: tuple[float, float] | None) -> tuple[float, float] | None:
+    """A range of the fit variable: two finite numbers, 0 <= low < high."""
+    if value is None:
+        return None
+    low, high = pair(name, value, ("low", "high"))
+    low, high = number(f"{name}[0]", low, ge=0.0), positive(f"{name}[1]", high)
+    if high <= low:
+        raise ConfigError(f"{name} = {value!r} must be increasing")
+    return low, high
+
+
+def _flow(U, V, z, C, L) -> dict[str, float]:
+    """The flow and the car length, in the ranges of the scenario."""
+    return dict(zip("UVzCL", flow_values(U=U, V=V, z=z, C=C, L=L), strict=True))
+
+
 def fit_alpha0(
     component: str,
     *,
@@ -140,8 +157,38 @@ def fit_alpha0(
     [0.05, 5]) at the separation ``dx_ref`` (default L/2; the table of §6.2).
     """
     _fit_settings(fit, dx_ref, x_range, y_range)
+    return _fit_alpha0(
+        component,
+        fit=fit,
+        dx_ref=None if dx_ref is None else float(dx_ref),
+        x_range=_fit_range("x_range", x_range),
+        y_range=_fit_range("y_range", y_range),
+        points=integer("points", points, ge=2),
+        terrain=terrain,
+        model=model,
+        **_flow(U, V, z, C, L),
+    )
+
+
+@lru_cache(maxsize=256)
+def _fit_alpha0(
+    component: str,
+    *,
+    U: float,
+    V: float,
+    z: float,
+    fit: str,
+    L: float,
+    dx_ref: float | None,
+    x_range: tuple[float, float] | None,
+    y_range: tuple[float, float] | None,
+    points: int,
+    terrain: str,
+    C: float,
+    model: str | None,
+) -> float:
+    """:func:`fit_alpha0` on checked arguments, cached (the same flow is fitted once)."""
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
-    L = positive("L", L)
     if fit == "magnitude":
         dx_ref = positive("dx_ref", L / 2 if dx_ref is None else dx_ref)
         x = np.linspace(*(x_range or (0.05, 5.0)), points)
@@ -179,8 +226,19 @@ class PolynomialCoherence:
     fit: str
     """What the coefficients were fitted to: ``"cospectrum"`` or ``"magnitude"``."""
 
+    def __post_init__(self) -> None:
+        coefficients = finite_array("coefficients", self.coefficients)
+        if coefficients.ndim != 1 or coefficients.size == 0:
+            raise ConfigError(
+                f"coefficients must be a non-empty sequence, got {self.coefficients!r}"
+            )
+        object.__setattr__(self, "coefficients", tuple(map(float, coefficients)))
+        object.__setattr__(self, "x_max", positive("x_max", self.x_max))
+        object.__setattr__(self, "max_error", number("max_error", self.max_error, ge=0.0))
+        choice("fit", self.fit, FITS)
+
     def __call__(self, x: ArrayLike) -> NDArray[np.float64]:
-        x = np.asarray(x, dtype=np.float64)
+        x = finite_array("x", x, non_negative=True)
         if np.any(x > self.x_max * (1 + 1e-9)):
             raise ConfigError(
                 f"x = nΔ/U = {float(np.max(x)):.4g} lies beyond the polynomial's range "
@@ -191,7 +249,6 @@ class PolynomialCoherence:
         return np.clip(np.polynomial.polynomial.polyval(s, scaled), 0.0, 1.0)
 
 
-@lru_cache(maxsize=256)
 def fit_polynomial(
     component: str,
     *,
@@ -219,8 +276,38 @@ def fit_polynomial(
     the centroid of the SCF's triangular weight).
     """
     _fit_settings(fit, dx_ref, None, None)
-    x_max = positive("x_max", x_max)
-    L = positive("L", L)
+    degree = integer("degree", degree, ge=0)
+    return _fit_polynomial(
+        component,
+        x_max=positive("x_max", x_max),
+        fit=fit,
+        dx_ref=None if dx_ref is None else float(dx_ref),
+        degree=degree,
+        points=integer("points", points, ge=degree + 1),
+        terrain=terrain,
+        model=model,
+        **_flow(U, V, z, C, L),
+    )
+
+
+@lru_cache(maxsize=256)
+def _fit_polynomial(
+    component: str,
+    *,
+    U: float,
+    V: float,
+    z: float,
+    x_max: float,
+    fit: str,
+    L: float,
+    dx_ref: float | None,
+    degree: int,
+    points: int,
+    terrain: str,
+    C: float,
+    model: str | None,
+) -> PolynomialCoherence:
+    """:func:`fit_polynomial` on checked arguments, cached."""
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     x = np.linspace(0.0, x_max, points)
     s = x / x_max
@@ -272,7 +359,7 @@ def running_coherence(
     """
     check_form(form, FORMS)
     choice("fit", fit, FITS)
-    U, V, z, C, L = (positive(k, v) for k, v in (("U", U), ("V", V), ("z", z), ("C", C), ("L", L)))
+    U, V, z, C, L = _flow(U, V, z, C, L).values()
     n_arr = finite_array("n", n, non_negative=True)
     dx_arr = np.abs(finite_array("dx", dx))
     try:

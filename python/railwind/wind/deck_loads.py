@@ -14,8 +14,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
-from railwind._checks import positive
-from railwind.wind.spectra import DEFAULT_DECAY
+from railwind._checks import finite_array
+from railwind.errors import ConfigError
+from railwind.wind.spectra import DEFAULT_DECAY, flow_value
 from railwind.wind.synthesis import derive_seed, synthesize_field
 
 
@@ -23,9 +24,11 @@ class DeckAerodynamics(BaseModel):
     """Section and three-component coefficients of the box girder with the train on it.
 
     Placeholders of physics §10.3 (the paper's Table 4 is lost): order-of-magnitude values.
+    Every value is a finite number.
     """
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # strict: numbers only, not bools or strings that pydantic would otherwise convert
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False, strict=True)
 
     width: float = Field(12.0, gt=0, description="deck width B, m [literature, unchecked; §12]")
     depth: float = Field(3.05, gt=0, description="girder depth D, m [default, assumed; §12]")
@@ -41,7 +44,9 @@ class DeckAerodynamics(BaseModel):
 def deck_load_gains(deck: DeckAerodynamics, U: float) -> dict[str, tuple[float, float, float]]:
     """``(mean, g_u, g_w)`` with ``load = mean + g_u u + g_w w`` per unit length (§10.1):
     N/m for drag and lift, N·m/m for the moment."""
-    q = 0.5 * deck.air_density * positive("U", U) ** 2
+    deck = _deck(deck)
+    U = flow_value("U", U)
+    q = 0.5 * deck.air_density * U**2
     b, d = deck.width, deck.depth
     # (reference area per length × coefficient, × slope, wind-axis cross term), all per metre
     terms = {
@@ -72,7 +77,8 @@ def deck_wind_loads(
     ``z``, Davenport coherence with decay ``C`` along the deck), each from its own streams of
     ``seed``; the same ``seed`` gives the same loads whatever the number of threads.
     """
-    deck = DeckAerodynamics() if deck is None else deck
+    deck = DeckAerodynamics() if deck is None else _deck(deck)
+    dt_w = flow_value("dt_w", dt_w)
     common = dict(U=U, z=z, dt=dt_w, duration=duration, terrain=terrain, C=C)
     u = synthesize_field(x, component="u", seed=seed, **common)
     w = synthesize_field(x, component="w", seed=derive_seed(seed, "deck", "w"), **common)
@@ -89,8 +95,17 @@ def deck_loads(
 ) -> dict[str, NDArray[np.float64]]:
     """Drag, lift (N/m) and moment (N·m/m) from the turbulence ``u``, ``w`` (m/s, any shape)
     at the deck nodes: the mean loads plus the linearized buffeting (§10.1)."""
-    deck = DeckAerodynamics() if deck is None else deck
+    deck = DeckAerodynamics() if deck is None else _deck(deck)
+    u, w = finite_array("u", u), finite_array("w", w)
+    if u.shape != w.shape:
+        raise ConfigError(f"u has shape {u.shape} but w has shape {w.shape}")
     return {
         name: mean + g_u * u + g_w * w
         for name, (mean, g_u, g_w) in deck_load_gains(deck, U).items()
     }
+
+
+def _deck(deck: object) -> DeckAerodynamics:
+    if not isinstance(deck, DeckAerodynamics):
+        raise ConfigError(f"deck must be a DeckAerodynamics, got {type(deck).__name__}")
+    return deck

@@ -12,9 +12,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
-from railwind._checks import choice, finite_array, positive
+from railwind._checks import choice, finite_array, flag
+from railwind.errors import ConfigError
 from railwind.wind.scf import scf as spanwise_correlation
-from railwind.wind.spectra import DEFAULT_DECAY, running_spectrum
+from railwind.wind.spectra import DEFAULT_DECAY, flow_value, running_spectrum
 
 AXES = ("wind", "body")
 
@@ -23,10 +24,12 @@ class CarAerodynamics(BaseModel):
     """Geometry and three-component coefficients of one car on the bridge.
 
     Every default is a placeholder of the physics specification (the paper's Table 4 is lost):
-    order-of-magnitude values to be replaced by measured ones.
+    order-of-magnitude values to be replaced by measured ones. Every value is a finite number
+    (the scenario's ``wind.car`` is this model).
     """
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # strict: numbers only, not bools or strings that pydantic would otherwise convert
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False, strict=True)
 
     length: float = Field(
         25.0, gt=0, description="car length L for the SCF and area, m [default, assumed; §11]"
@@ -59,7 +62,8 @@ def buffeting_gains(
     drop them.
     """
     choice("axes", axes, AXES)
-    q = 0.5 * car.air_density * U * car.area
+    car = check_car(car)
+    q = 0.5 * car.air_density * flow_value("U", U) * car.area
     cross = axes == "wind"
     return {
         "side": (q * 2 * car.side, q * (car.side_slope - (car.lift if cross else 0.0))),
@@ -70,7 +74,8 @@ def buffeting_gains(
 
 def static_loads(car: CarAerodynamics, U: float) -> dict[str, float]:
     """Mean side force, lift (N) and rolling moment (N·m) under the cosine rule (physics §7.1)."""
-    q = 0.5 * car.air_density * positive("U", U) ** 2 * car.area
+    car = check_car(car)
+    q = 0.5 * car.air_density * flow_value("U", U) ** 2 * car.area
     return {"side": q * car.side, "lift": q * car.lift, "roll": q * car.height * car.roll}
 
 
@@ -98,10 +103,11 @@ def car_force_spectra(
     with ``"side"`` and ``"lift"`` (N²/Hz) and ``"roll"`` (N²m²/Hz), plus the ingredients
     ``"S_uM"``, ``"S_wM"``, ``"J_u2"``, ``"J_w2"``.
     """
-    car = car or CarAerodynamics()
+    car = CarAerodynamics() if car is None else check_car(car)
+    scf = flag("scf", scf)
     n_arr = finite_array("n", n, non_negative=True)
-    U, V, z = positive("U", U), positive("V", V), positive("z", z)
-    decay = {"u": positive("C", C), "w": positive("C_w", C if C_w is None else C_w)}
+    U, V, z = flow_value("U", U), flow_value("V", V), flow_value("z", z)
+    decay = {"u": flow_value("C", C), "w": flow_value("C_w", C if C_w is None else C_w)}
     parts = {}
     for comp in ("u", "w"):
         flow = dict(U=U, V=V, z=z, terrain=terrain, C=decay[comp])
@@ -111,9 +117,24 @@ def car_force_spectra(
             if scf
             else np.ones_like(n_arr)
         )
-    chi2 = np.ones_like(n_arr) if admittance is None else finite_array("admittance", admittance)
+    chi2 = np.ones_like(n_arr) if admittance is None else _admittance(admittance, n_arr.shape)
     gains = buffeting_gains(car, U, axes)
     su = parts["S_uM"] * parts["J_u2"]
     sw = parts["S_wM"] * parts["J_w2"]
     spectra = {name: chi2 * (gu**2 * su + gw**2 * sw) for name, (gu, gw) in gains.items()}
     return spectra | parts
+
+
+def check_car(car: object) -> CarAerodynamics:
+    """``car`` if it is a :class:`CarAerodynamics`."""
+    if not isinstance(car, CarAerodynamics):
+        raise ConfigError(f"car must be a CarAerodynamics, got {type(car).__name__}")
+    return car
+
+
+def _admittance(admittance, shape: tuple[int, ...]) -> np.ndarray:
+    """``|χ(n)|²``: finite, >= 0, of the shape of ``n``."""
+    chi2 = finite_array("admittance", admittance, non_negative=True)
+    if chi2.shape != shape:
+        raise ConfigError(f"admittance must have the shape of n, {shape}, got {chi2.shape}")
+    return chi2

@@ -15,7 +15,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railwind._checks import choice, finite_array, positive
+from railwind._checks import choice, finite_array, integer, positive
+from railwind.errors import ConfigError
 from railwind.wind.coherence import (
     DEFAULT_CAR_LENGTH,
     FITS,
@@ -25,14 +26,15 @@ from railwind.wind.coherence import (
     fit_alpha0,
     fit_polynomial,
 )
-from railwind.wind.spectra import DEFAULT_DECAY
+from railwind.wind.spectra import DEFAULT_DECAY, flow_values
 
 SCF_FORMS = (*FORMS, "ground")
 
 
 def scf_exponential(A: ArrayLike) -> NDArray[np.float64]:
-    """Closed form for ``Coh = exp(−aΔ)``: ``J² = 2(A − 1 + e^{−A})/A²`` with ``A = aL`` (§7.3)."""
-    A = np.asarray(A, dtype=np.float64)
+    """Closed form for ``Coh = exp(−aΔ)``: ``J² = 2(A − 1 + e^{−A})/A²`` with ``A = aL`` (§7.3).
+    ``A ≥ 0``: a negative decay would make the coherence, and J², exceed 1."""
+    A = finite_array("A", A, non_negative=True)
     small = A < 1e-4
     safe = np.where(small, 1.0, A)
     series = 1.0 - A / 3.0 + A**2 / 12.0
@@ -41,17 +43,19 @@ def scf_exponential(A: ArrayLike) -> NDArray[np.float64]:
 
 def scf_polynomial(coefficients: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
     """Closed form for ``Coh = Σ a_k x^k``: ``J² = Σ a_k y^k · 2/((k+1)(k+2))``, ``y = nL/U``."""
-    a = np.asarray(coefficients, dtype=np.float64)
+    a = finite_array("coefficients", coefficients)
+    if a.ndim != 1 or a.size == 0:
+        raise ConfigError(f"coefficients must be a non-empty 1-D array, got shape {a.shape}")
     k = np.arange(a.size)
     weights = a * 2.0 / ((k + 1) * (k + 2))
-    return np.clip(
-        np.polynomial.polynomial.polyval(np.asarray(y, dtype=np.float64), weights), 0.0, 1.0
-    )
+    y = finite_array("y", y, non_negative=True)
+    return np.clip(np.polynomial.polynomial.polyval(y, weights), 0.0, 1.0)
 
 
 def triangle_quadrature(L: float, nodes: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Nodes Δ and weights w with ``Σ w f(Δ) ≈ (2/L²) ∫_0^L (L − Δ) f(Δ) dΔ`` (Gauss–Legendre)."""
-    t, w = np.polynomial.legendre.leggauss(nodes)
+    L = positive("L", L)
+    t, w = np.polynomial.legendre.leggauss(integer("nodes", nodes, ge=1))
     delta = 0.5 * L * (t + 1.0)
     return delta, w * 0.5 * L * 2.0 * (L - delta) / L**2
 
@@ -85,8 +89,10 @@ def scf(
     """
     check_form(form, SCF_FORMS)
     choice("fit", fit, FITS)
-    U, V, z, L, C = (positive(k, v) for k, v in (("U", U), ("V", V), ("z", z), ("L", L), ("C", C)))
+    U, V, z, L, C = flow_values(U=U, V=V, z=z, L=L, C=C)
     n_arr = finite_array("n", n, non_negative=True)
+    if nodes is not None:
+        nodes = integer("nodes", nodes, ge=1)
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     if form == "ground":
         return scf_exponential(C * n_arr * L / U)

@@ -4,6 +4,9 @@ Ground spectra: Simiu (u) and Panofsky (w) by default, Kaimal and von Kármán a
 the terrain categories of JTG/T 3360-01-2018. The spectra relative to the running vehicle,
 ``S_uM`` and ``S_wM``, are the integrals of §5 evaluated in the Rust core. One-sided PSDs in
 Hz throughout: ``sigma**2 = ∫ S(n) dn``; ``n`` in Hz, speeds in m/s, heights in m.
+
+The arguments of the wind API that the scenario also holds (:data:`SCENARIO_KEYS`: ``U``,
+``V``, ``z``, ``C``, ``L``, ``dt_w``) take the scenario's ranges through :func:`flow_value`.
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import choice, finite_array, native, positive
+from railwind._checks import choice, finite_array, integer, like_scenario, native, positive
 from railwind._parallel import threads
 
 COMPONENTS = ("u", "w")
@@ -23,6 +26,28 @@ MODELS = ("simiu", "simiu_two_branch", "panofsky", "kaimal", "von_karman")
 
 #: Davenport decay constant for u and w [default, assumed; physics §3.5].
 DEFAULT_DECAY = 7.0
+
+#: Arguments of the wind functions that the scenario also holds, and its field for each.
+SCENARIO_KEYS = {
+    "U": "wind.U",
+    "z": "wind.z",
+    "C": "wind.decay",
+    "C_w": "wind.decay",
+    "V": "run.speed",
+    "L": "wind.car.length",
+    "dt_w": "wind.dt_w",
+}
+
+
+def flow_value(name: str, value: float) -> float:
+    """A wind argument (``U``, ``V``, ``z``, ``C``, ``L``, ``dt_w``) checked as the scenario
+    checks its field (:data:`SCENARIO_KEYS`)."""
+    return like_scenario(name, value, SCENARIO_KEYS[name])
+
+
+def flow_values(**values: float) -> tuple[float, ...]:
+    """:func:`flow_value` of each keyword, in the order given."""
+    return tuple(flow_value(name, value) for name, value in values.items())
 
 
 @dataclass(frozen=True)
@@ -48,13 +73,13 @@ def terrain_parameters(name: str) -> Terrain:
 def mean_wind(U10: float, z: float, *, terrain: str = "B") -> float:
     """Mean wind speed at height ``z`` (m) from the 10 m speed ``U10`` (m/s): ``U10 (z/10)^α``."""
     t = terrain_parameters(terrain)
-    return positive("U10", U10) * (positive("z", z) / 10.0) ** t.alpha
+    return positive("U10", U10) * (flow_value("z", z) / 10.0) ** t.alpha
 
 
 def friction_velocity(U: float, z: float, *, terrain: str = "B") -> float:
     """Friction velocity ``u* = 0.4 U / ln(z/z0)`` in m/s, for mean speed ``U`` at height ``z``."""
     z0 = terrain_parameters(terrain).z0
-    return native(_railcore.friction_velocity, positive("U", U), positive("z", z), z0)
+    return native(_railcore.friction_velocity, flow_value("U", U), flow_value("z", z), z0)
 
 
 def _frequencies(n: ArrayLike) -> tuple[NDArray[np.float64], tuple[int, ...]]:
@@ -86,7 +111,13 @@ def ground_spectrum(
     flat, shape = _frequencies(n)
     z0 = terrain_parameters(terrain).z0
     out = native(
-        _railcore.ground_spectrum, component, flat, positive("U", U), positive("z", z), z0, model
+        _railcore.ground_spectrum,
+        component,
+        flat,
+        flow_value("U", U),
+        flow_value("z", z),
+        z0,
+        model,
     )
     return out.reshape(shape)
 
@@ -98,7 +129,7 @@ def ground_variance(
     model = _model(component, model)
     z0 = terrain_parameters(terrain).z0
     return native(
-        _railcore.ground_variance, component, positive("U", U), positive("z", z), z0, model
+        _railcore.ground_variance, component, flow_value("U", U), flow_value("z", z), z0, model
     )
 
 
@@ -130,14 +161,14 @@ def running_spectrum(
         _railcore.running_spectrum,
         component,
         flat,
-        positive("U", U),
-        positive("V", V),
-        positive("z", z),
+        flow_value("U", U),
+        flow_value("V", V),
+        flow_value("z", z),
         z0,
-        positive("C", C),
+        flow_value("C", C),
         model,
         n_high=positive("n_high", n_high),
-        cells=int(cells),
+        cells=integer("cells", cells, ge=1),
         threads=threads(),
     )
     return out.reshape(shape)
@@ -170,12 +201,12 @@ def running_cross_spectrum(
         component,
         flat,
         sep,
-        positive("U", U),
-        positive("V", V),
-        positive("z", z),
+        flow_value("U", U),
+        flow_value("V", V),
+        flow_value("z", z),
         z0,
-        positive("C", C),
+        flow_value("C", C),
         model,
-        cells=int(cells),
+        cells=integer("cells", cells, ge=1),
         threads=threads(),
     )

@@ -20,14 +20,32 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import choice, finite_array, native, positive
+from railwind._checks import (
+    SEED_LIMIT,
+    choice,
+    finite_array,
+    flag,
+    integer,
+    native,
+    positive,
+)
+from railwind._checks import seed as seed_value
 from railwind._parallel import threads
 from railwind.errors import ConfigError
 from railwind.wind.scf import scf as spanwise_correlation
-from railwind.wind.spectra import DEFAULT_DECAY, ground_spectrum, running_spectrum
+from railwind.wind.spectra import (
+    DEFAULT_DECAY,
+    flow_value,
+    flow_values,
+    ground_spectrum,
+    running_spectrum,
+)
 
 #: Stream units of the car-load processes: ũ and w̃ of car ``k`` use ``2k`` and ``2k + 1``.
 CAR_UNITS = {"u": 0, "w": 1}
+
+#: Tolerance of the unit diagonal and the symmetry of a tabulated coherence.
+COHERENCE_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -50,6 +68,19 @@ class SynthesisGrid:
         n_steps, fft_len, df, n_lines = native(_railcore.synthesis_grid, dt, duration)
         return cls(dt, n_steps, fft_len, df, n_lines)
 
+    @classmethod
+    def with_lines(cls, dt: float, duration: float, names=("dt", "duration")) -> SynthesisGrid:
+        """The grid of a synthesis, which needs at least one line below the Nyquist frequency
+        (three samples or more): with fewer, the process would be zero. ``names``: the
+        caller's names of ``dt`` and ``duration``."""
+        grid = cls.of(positive(names[0], dt), positive(names[1], duration))
+        if grid.n_lines < 1:
+            raise ConfigError(
+                f"{names[1]} = {duration!r} s at {names[0]} = {dt!r} s gives {grid.n_steps} "
+                "samples; a synthesis needs at least 3 (one frequency line below Nyquist)"
+            )
+        return grid
+
     @property
     def frequencies(self) -> NDArray[np.float64]:
         """The synthesized lines, Hz."""
@@ -68,21 +99,38 @@ def synthesize(
 
     ``X(p·dt) = Σ_k sqrt(2 S(n_k) Δn) cos(2π n_k p·dt + φ_k)`` by one inverse FFT (§8.1); the
     PSD is interpolated linearly between its nodes and is zero outside them. Returns the
-    ``round(duration/dt)`` samples at ``dt`` (s). ``unit`` selects the random stream under ``seed``.
+    ``round(duration/dt)`` samples at ``dt`` (s), at least 3. ``unit`` selects the random
+    stream under ``seed``.
     """
-    n_arr = finite_array("n", n, non_negative=True).ravel()
-    s_arr = finite_array("psd", psd, non_negative=True).ravel()
-    if n_arr.shape != s_arr.shape:
+    n_arr, s_arr = _psd_table(n, psd)
+    if s_arr.ndim != 1 or n_arr.shape != s_arr.shape:
         raise ConfigError(f"n and psd must have the same length, got {n_arr.size} and {s_arr.size}")
+    grid = SynthesisGrid.with_lines(dt, duration)
     return native(
         _railcore.synthesize,
         n_arr,
         s_arr,
-        positive("dt", dt),
-        positive("duration", duration),
+        grid.dt,
+        float(duration),
         _seed(seed),
-        int(unit),
+        integer("unit", unit, ge=0, lt=SEED_LIMIT),
     )
+
+
+def _psd_table(n: ArrayLike, psd: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The frequencies (at least two, increasing) and the PSD values of a tabulated PSD."""
+    n_arr = finite_array("n", n, non_negative=True).ravel()
+    if n_arr.size < 2:
+        raise ConfigError(f"n must hold at least 2 frequencies, got {n_arr.size}")
+    down = np.flatnonzero(np.diff(n_arr) <= 0.0)
+    if down.size:
+        i = int(down[0]) + 1
+        raise ConfigError(
+            f"n must be strictly increasing; n[{i}] = {float(n_arr[i])!r} follows "
+            f"n[{i - 1}] = {float(n_arr[i - 1])!r}"
+        )
+    s_arr = finite_array("psd", psd, non_negative=True)
+    return n_arr, s_arr.ravel() if s_arr.ndim <= 1 else s_arr
 
 
 def synthesize_field(
@@ -113,10 +161,11 @@ def synthesize_field(
     """
     choice("method", method, ("auto", "markov", "dense"))
     choice("indexing", indexing, ("single", "double"))
+    report = flag("report", report)
     x_arr = finite_array("x", x).ravel()
     if x_arr.size == 0:
         raise ConfigError("x must hold at least one point")
-    grid = SynthesisGrid.of(dt, duration)
+    grid = SynthesisGrid.with_lines(dt, duration)
     # Tabulated exactly at the synthesized lines (shifted ones too, for the double index),
     # so that the interpolation inside the core is exact at every line.
     lines = grid.df * np.arange(
@@ -131,11 +180,11 @@ def synthesize_field(
         grid.dt,
         grid.n_steps * grid.dt,
         _seed(seed),
-        decay=positive("C", C) / positive("U", U),
+        decay=flow_value("C", C) / flow_value("U", U),
         factorization=method,
         indexing=indexing,
         threads=threads(),
-        coarse_frequencies=int(coarse_frequencies),
+        coarse_frequencies=integer("coarse_frequencies", coarse_frequencies, ge=1),
     )
     return (values, info) if report else values
 
@@ -159,21 +208,23 @@ def synthesize_points(
     ``(P, len(n))``; ``coherence``: real symmetric matrices with unit diagonal, shape
     ``(len(coherence_n), P, P)``, at the frequencies ``coherence_n`` (Hz), interpolated linearly
     in between (for example the running-vehicle coherence between the cars of a train).
-    Factored by Cholesky per coarse frequency, with a clipped eigen-decomposition where a
-    matrix is not positive definite (reported). Returns ``(P, n_steps)``.
+    Each value lies in [−1, 1]: a co-spectrum coherence, such as that between the cars, goes
+    negative where the convective phase turns. Factored by Cholesky per coarse frequency, with
+    a clipped eigen-decomposition where a matrix is not positive definite (reported). Returns
+    ``(P, n_steps)``.
     """
     choice("indexing", indexing, ("single", "double"))
-    n_arr = finite_array("n", n, non_negative=True).ravel()
-    s_arr = np.atleast_2d(finite_array("psd", psd, non_negative=True))
+    report = flag("report", report)
+    n_arr, s_arr = _psd_table(n, psd)
+    s_arr = np.atleast_2d(s_arr)
     c_n = finite_array("coherence_n", coherence_n, non_negative=True).ravel()
-    c_arr = finite_array("coherence", coherence)
-    if c_arr.ndim != 3 or c_arr.shape[0] != c_n.size or c_arr.shape[1] != c_arr.shape[2]:
+    c_arr = _coherence_table(coherence, c_n.size)
+    if s_arr.ndim != 2 or s_arr.shape[1] != n_arr.size or s_arr.shape[0] not in (1, c_arr.shape[1]):
         raise ConfigError(
-            f"coherence must have shape (len(coherence_n), P, P) = ({c_n.size}, P, P), "
-            f"got {c_arr.shape}"
+            f"psd must have shape (len(n),) or (P, len(n)) = ({c_arr.shape[1]}, {n_arr.size}), "
+            f"got {s_arr.shape}"
         )
-    if s_arr.shape[1] != n_arr.size:
-        raise ConfigError(f"psd must have len(n) = {n_arr.size} columns, got {s_arr.shape[1]}")
+    grid = SynthesisGrid.with_lines(dt, duration)
     # The points' positions only order the Markov path; the dense path keeps them as given.
     x = np.arange(c_arr.shape[1], dtype=np.float64)
     values, info = native(
@@ -181,17 +232,43 @@ def synthesize_points(
         x,
         n_arr,
         s_arr,
-        positive("dt", dt),
-        positive("duration", duration),
+        grid.dt,
+        float(duration),
         _seed(seed),
         coherence_n=c_n,
         coherence=c_arr,
         factorization="dense",
         indexing=indexing,
         threads=threads(),
-        coarse_frequencies=int(coarse_frequencies),
+        coarse_frequencies=integer("coarse_frequencies", coarse_frequencies, ge=1),
     )
     return (values, info) if report else values
+
+
+def _coherence_table(coherence: ArrayLike, count: int) -> NDArray[np.float64]:
+    """Coherence matrices ``(count, P, P)``: values in [−1, 1], symmetric, unit diagonal."""
+    c_arr = finite_array("coherence", coherence, ge=-1.0, le=1.0)
+    if c_arr.ndim != 3 or c_arr.shape[0] != count or c_arr.shape[1] != c_arr.shape[2]:
+        raise ConfigError(
+            f"coherence must have shape (len(coherence_n), P, P) = ({count}, P, P), "
+            f"got {c_arr.shape}"
+        )
+    diagonal = np.diagonal(c_arr, axis1=1, axis2=2)
+    off = np.abs(diagonal - 1.0) > COHERENCE_TOLERANCE
+    if off.any():
+        k, i = (int(v) for v in np.argwhere(off)[0])
+        raise ConfigError(
+            f"coherence must have a unit diagonal; coherence[{k}, {i}, {i}] = "
+            f"{float(diagonal[k, i])!r}"
+        )
+    skew = np.abs(c_arr - c_arr.transpose(0, 2, 1)) > COHERENCE_TOLERANCE
+    if skew.any():
+        k, i, j = (int(v) for v in np.argwhere(skew)[0])
+        raise ConfigError(
+            f"coherence must be symmetric; coherence[{k}, {i}, {j}] = {float(c_arr[k, i, j])!r} "
+            f"but coherence[{k}, {j}, {i}] = {float(c_arr[k, j, i])!r}"
+        )
+    return c_arr
 
 
 def hold(
@@ -210,15 +287,19 @@ def hold(
     """
     choice("mode", mode, ("zero_order", "linear"))
     arr = finite_array("samples", samples).ravel()
-    dt_w, dt = positive("dt_w", dt_w), positive("dt", dt)
-    count = round(arr.size * dt_w / dt) if steps is None else int(steps)
+    if arr.size == 0:
+        raise ConfigError("samples must hold at least one value")
+    dt_w, dt = flow_value("dt_w", dt_w), positive("dt", dt)
+    count = round(arr.size * dt_w / dt) if steps is None else integer("steps", steps, ge=1)
     return native(_railcore.hold, arr, dt_w, dt, count, mode)
 
 
 def on_lines(spectrum, lines: NDArray[np.float64], points: int = 240) -> NDArray[np.float64]:
     """``spectrum(n)`` on the synthesis ``lines`` (Hz): the spectra are smooth in log-log, so
     they are evaluated on ``points`` log-spaced frequencies and interpolated in log-log."""
-    coarse = np.geomspace(lines[0], lines[-1], int(points))
+    if len(lines) == 0:
+        raise ConfigError("on_lines needs at least one synthesis line")
+    coarse = np.geomspace(lines[0], lines[-1], integer("points", points, ge=2))
     # A fitted SCF clamped to [0, 1] can be exactly 0: floor it so that its log is finite.
     values = np.maximum(spectrum(coarse), np.finfo(np.float64).tiny)
     return np.exp(np.interp(np.log(lines), np.log(coarse), np.log(values)))
@@ -250,7 +331,11 @@ def car_load_processes(
     ``seed`` and ``car``. Returns ``time`` (s), ``u``, ``w`` (m/s) and the target ``n`` (Hz),
     ``psd_u``, ``psd_w`` (m²/s³) on the synthesis lines.
     """
-    grid = SynthesisGrid.of(dt_w, duration)
+    grid = SynthesisGrid.with_lines(flow_value("dt_w", dt_w), duration, ("dt_w", "duration"))
+    scf = flag("scf", scf)
+    unit = 2 * integer("car", car, ge=0, lt=SEED_LIMIT // 2)
+    grid_points = integer("grid_points", grid_points, ge=2)
+    U, V, z, C, L = flow_values(U=U, V=V, z=z, C=C, L=L)
     lines = grid.frequencies
     out = {"time": grid.time, "n": lines}
     for comp in ("u", "w"):
@@ -260,7 +345,7 @@ def car_load_processes(
             s = running_spectrum(comp, n, **flow)
             return s * spanwise_correlation(comp, n, L=L, form=form, fit=fit, **flow) if scf else s
 
-        psd = on_lines(target, lines, int(grid_points))
+        psd = on_lines(target, lines, grid_points)
         out[f"psd_{comp}"] = psd
         out[comp] = native(
             _railcore.synthesize,
@@ -269,7 +354,7 @@ def car_load_processes(
             grid.dt,
             grid.n_steps * grid.dt,
             _seed(seed),
-            2 * int(car) + CAR_UNITS[comp],
+            unit + CAR_UNITS[comp],
         )
     return out
 
@@ -282,10 +367,4 @@ def derive_seed(seed: int, *labels: object) -> int:
 
 
 def _seed(seed: int) -> int:
-    try:
-        value = int(seed)
-    except (TypeError, ValueError):
-        raise ConfigError(f"seed must be an integer, got {seed!r}") from None
-    if not 0 <= value < 2**64:
-        raise ConfigError(f"seed must lie in [0, 2**64), got {seed!r}")
-    return value
+    return seed_value("seed", seed)

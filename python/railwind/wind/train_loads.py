@@ -25,12 +25,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from railwind._checks import choice, positive
-from railwind.errors import ConfigError
+from railwind._checks import choice, finite_array, integer, like_scenario
 from railwind.wind.car_loads import car_wind_loads, moment_arm, quasi_steady_loads
 from railwind.wind.coherence import running_coherence
-from railwind.wind.forces import AXES, CarAerodynamics
-from railwind.wind.spectra import DEFAULT_DECAY
+from railwind.wind.forces import AXES, CarAerodynamics, check_car
+from railwind.wind.spectra import DEFAULT_DECAY, flow_value
 from railwind.wind.synthesis import (
     SynthesisGrid,
     car_load_processes,
@@ -38,19 +37,17 @@ from railwind.wind.synthesis import (
     synthesize_points,
 )
 
-#: Most cars in a train; the dense factor per frequency is cheap far beyond this.
-MAX_CARS = 8
-
 #: Frequencies per period of the inter-car convective phase in the coherence table.
 POINTS_PER_PERIOD = 8
 
 
 def car_centres(cars: int, spacing: float) -> NDArray[np.float64]:
     """Positions (m, + forward) of the centres of ``cars`` cars ``spacing`` (m) apart, car 0
-    leading at 0."""
-    if int(cars) != cars or not 1 <= cars <= MAX_CARS:
-        raise ConfigError(f"cars must be an integer in [1, {MAX_CARS}], got {cars!r}")
-    return -positive("spacing", spacing) * np.arange(int(cars), dtype=np.float64)
+    leading at 0. Both take the ranges of the scenario's ``vehicle.cars`` (1 to 8: the dense
+    factor per frequency is cheap far beyond) and ``vehicle.car_spacing``."""
+    cars = like_scenario("cars", cars, "vehicle.cars")
+    spacing = like_scenario("spacing", spacing, "vehicle.car_spacing")
+    return -spacing * np.arange(cars, dtype=np.float64)
 
 
 def train_coherence(
@@ -65,9 +62,11 @@ def train_coherence(
     diagonal is exactly 1 (the field requires it; ``Coh_wM`` tends to it only as Δ → 0).
     ``form`` as in :func:`railwind.wind.scf.scf`: ``"ground"``, the SCF of a car that sees the
     fixed-point field, takes the ground Davenport coherence between the cars too."""
+    n = finite_array("n", n, non_negative=True).ravel()
+    x = finite_array("x", x).ravel()
     gaps = np.abs(x[:, None] - x[None, :])
     if form == "ground":
-        U, C = positive("U", flow["U"]), positive("C", flow.get("C", DEFAULT_DECAY))
+        U, C = flow_value("U", flow["U"]), flow_value("C", flow.get("C", DEFAULT_DECAY))
         return np.exp(-C * n[:, None, None] * gaps[None] / U)
     coh = running_coherence(component, n[:, None, None], gaps[None], form=form, **flow)
     coh[:, np.arange(x.size), np.arange(x.size)] = 1.0
@@ -104,6 +103,7 @@ def train_load_processes(
     coherence used both in the SCFs and between the cars.
     """
     x = car_centres(cars, spacing)
+    coherence_frequencies = integer("coherence_frequencies", coherence_frequencies, ge=2)
     flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
     # The single-car processes give the per-car targets, and are the answer for one car.
     single = car_load_processes(
@@ -118,7 +118,7 @@ def train_load_processes(
     # The co-spectrum coherence oscillates as cos(2πnΔ/V): resolve its shortest period.
     step = V / (POINTS_PER_PERIOD * float(np.ptp(x)))
     coh_n = np.union1d(
-        np.geomspace(lines[0], lines[-1], int(coherence_frequencies)),
+        np.geomspace(lines[0], lines[-1], coherence_frequencies),
         np.arange(step, lines[-1], step),
     )
     # the factor's node lines are geometric: their spacing at the top must not exceed step
@@ -169,7 +169,7 @@ def train_wind_loads(
     (m between neighbouring car centres). ``cars = 1`` returns that function's loads exactly.
     """
     choice("axes", axes, AXES)
-    car = CarAerodynamics() if car is None else car
+    car = CarAerodynamics() if car is None else check_car(car)
     common = dict(U=U, V=V, z=z, dt_w=dt_w, duration=duration, seed=seed, scf=scf)
     common |= dict(form=form, fit=fit, terrain=terrain, C=C)
     x = car_centres(cars, spacing)
