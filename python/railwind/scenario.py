@@ -1,10 +1,20 @@
 """The scenario of one run: wind, vehicle, track, bridge, solver and output sections, each value
 with its default, unit and provenance in its description (physics §2, §9, §12–§16).
 
-A scenario is validated once, at the edge: unknown keys are rejected with their dotted path,
-values outside their range name the field and the value. Files are TOML 1.0 (Python's
-``tomllib`` reads them); :meth:`Scenario.to_toml` writes every value, so a run can be repeated
-from its own ``scenario.toml``.
+A scenario is validated once, at the edge, and every message names the field by its dotted path
+and its value:
+
+- unknown keys are rejected, and a key that names a section is not a value;
+- numbers are finite (no inf or NaN) and are numbers, not text or true/false;
+- integer fields take integers only (Python or numpy), never a float, even a whole one (2.0):
+  TOML writes ``2`` and ``2.0`` apart, and truncating 1.9 to 1 would change a seed silently;
+- flags take true or false only;
+- each value lies in its range (the ``Field`` bounds, which the API functions also apply), and
+  the checks across fields hold: the wind and record steps against the integration step and the
+  crossing, the car against the bridge, the rail pads against the static wheel load.
+
+Files are TOML 1.0 (Python's ``tomllib`` reads them) in UTF-8; :meth:`Scenario.to_toml` writes
+every value, so a run can be repeated from its own ``scenario.toml``.
 
 >>> from railwind.scenario import Scenario
 >>> s = Scenario.default()
@@ -16,13 +26,18 @@ from its own ``scenario.toml``.
 
 from __future__ import annotations
 
+import difflib
+import math
+import numbers
 import tomllib
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
+import numpy as np
 import tomli_w
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     ValidationError,
@@ -31,29 +46,122 @@ from pydantic import (
 )
 
 from railwind.errors import ConfigError
+from railwind.indices import SPERLING_BAND
 from railwind.wind.coherence import renamed_form_message
 from railwind.wind.forces import CarAerodynamics
 
+if TYPE_CHECKING:
+    from railwind.vehicle import VehicleParams
+
+# -- the kinds of value ---------------------------------------------------------------------------
+
+
+def _is_bool(value: Any) -> bool:
+    return isinstance(value, bool | np.bool_)
+
+
+def _kind(value: Any) -> str:
+    """What ``value`` is, for a message: "true/false", "a str", "an int" …"""
+    if _is_bool(value):
+        return "true/false"
+    name = type(value).__name__
+    return f"{'an' if name[0] in 'aeiou' else 'a'} {name}"
+
+
+def _real(value: Any) -> Any:
+    """A number as written (int, float or numpy number), never a bool or a text: TOML and
+    ``--set`` keep ``30`` and ``"30"`` apart, and a quoted number is a mistake worth naming.
+    ``None`` passes, for the optional fields. Finiteness is the float validation's
+    (``allow_inf_nan=False``)."""
+    if value is None:
+        return None
+    if _is_bool(value) or not isinstance(value, numbers.Real):
+        raise ValueError(f"must be a number, not {_kind(value)}")
+    return float(value)
+
+
+def _integer(value: Any) -> Any:
+    """An integer (Python or numpy), never a float, even a whole one, nor a bool or a text."""
+    if value is None:
+        return None
+    if _is_bool(value) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"must be an integer, not {_kind(value)}")
+    return int(value)
+
+
+def _flag(value: Any) -> Any:
+    """true or false, never 1, 0 or a text such as "yes" (which would be read as true)."""
+    if not _is_bool(value):
+        raise ValueError(f"must be true or false, not {_kind(value)}")
+    return bool(value)
+
+
+# Annotated around the optional type keeps ``int | None`` readable to the API's range checks
+# (railwind._checks.scenario_range); the validators let None through.
+Real = Annotated[float, BeforeValidator(_real)]
+MaybeReal = Annotated[float | None, BeforeValidator(_real)]
+Integer = Annotated[int, BeforeValidator(_integer)]
+MaybeInteger = Annotated[int | None, BeforeValidator(_integer)]
+Flag = Annotated[bool, BeforeValidator(_flag)]
+
+# -- the limits of the checks across fields -------------------------------------------------------
+
+#: Fewest wind-load intervals Δt_w in the crossing (approach, bridge and approach over the
+#: speed): the loads are synthesized over a period just above the crossing, and with fewer
+#: samples it has one or two frequency lines below 1/(2Δt_w) (none at all from Δt_w ≈ half the
+#: crossing, where the synthesis fails). The paper's coarsest Δt_w, 0.2 s, leaves 7.6 on one
+#: 32 m span at 80 m/s.
+MIN_WIND_INTERVALS = 4
+
+#: Lowest record rate, Hz: twice the upper end of the Sperling band, whose sum would otherwise
+#: be cut at the Nyquist frequency without a word.
+MIN_SAMPLE_RATE = 2.0 * SPERLING_BAND[1]
+
+#: Fewest recorded samples in the index window, taken as the time on the bridge
+#: (bridge.spans × bridge.span_length / run.speed; the window itself is longer by the bogie and
+#: wheelbase overhangs): the summary's RMS and maxima are taken over these samples, and with 50
+#: an RMS is still ~10 % uncertain (1/√(2N)). The paper's shortest case, one 32 m span at
+#: 80 m/s, holds 80 at the default 200 Hz.
+MIN_WINDOW_SAMPLES = 50
+
+#: Largest static deflection of the rail-pad layer under the static wheel load P0, m. Vertical:
+#: real fastenings give 0.5–3 mm under a wheel, so 10 mm is beyond any of them (the CRH3 car's
+#: static equilibrium is lost near 15–25 cm, k_p ≈ 3–5e5 N/m). Lateral: each wheel pushes its
+#: rail out by P0·tan γ0, and 2 mm per rail widens the gauge by 4 mm against the ≈ 6 mm flange
+#: clearance of S1002/UIC60 (the wheelset drops between the rails near 6–9 cm, k_p ≈ 2–3e4
+#: N/m, and the run fails with an invalid wheelset roll).
+PAD_DEFLECTION = {"vertical": 0.010, "lateral": 0.002}
+
+#: tan γ0 of a centred wheel's contact angle, bounding its outward push on the rail: about twice
+#: S1002 on UIC60 1:40 (0.024) and above LMA on 60N (0.032).
+PAD_CONTACT_SLOPE = 0.05
+
+#: The core's rail-pad stiffnesses when unset, N/m (railcore::system::rail_pads).
+PAD_STIFFNESS_DEFAULT = {"vertical": 1.478e8, "lateral": 5.26e7}
+
+#: Standard gravity, m/s².
+GRAVITY = 9.81
+
 
 class Section(BaseModel):
-    """A scenario section: frozen, unknown keys rejected."""
+    """A scenario section: frozen, unknown keys rejected, numbers finite."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 class WindSection(Section):
     """Wind on the car (and, with ``bridge_loads``, on the deck), physics §3–§10."""
 
-    enabled: bool = Field(True, description="apply wind loads at all")
-    U: float = Field(25.0, gt=0, description="mean cross-wind at height z, m/s [paper base case]")
-    z: float = Field(20.0, gt=0, description="reference height above ground, m [paper base case]")
+    enabled: Flag = Field(True, description="apply wind loads at all")
+    U: Real = Field(25.0, gt=0, description="mean cross-wind at height z, m/s [paper base case]")
+    z: Real = Field(20.0, gt=0, description="reference height above ground, m [paper base case]")
     terrain: Literal["A", "B", "C", "D"] = Field(
         "B", description="terrain category, JTG/T 3360-01-2018 [paper]"
     )
-    decay: float = Field(
+    decay: Real = Field(
         7.0, gt=0, description="Davenport decay constant C of u and w [default, assumed; §3.5]"
     )
-    scf: bool = Field(
+    scf: Flag = Field(
         True,
         description="spanwise correlation functions on the car loads [paper]; "
         "car_load_model 'scf' only",
@@ -66,7 +174,7 @@ class WindSection(Section):
         "nodes (§3, §8.4), reduced to each car's CG with yaw and pitch moments: the physical "
         "reference of the SCFs. With scf = false each car samples it at its centre alone",
     )
-    field_spacing: float | None = Field(
+    field_spacing: MaybeReal = Field(
         None,
         gt=0,
         allow_inf_nan=False,
@@ -99,7 +207,7 @@ class WindSection(Section):
             raise ValueError(message)
         return value
 
-    dt_w: float = Field(
+    dt_w: Real = Field(
         0.05, gt=0, description="discrete interval of the wind-load update, s [paper base case]"
     )
     hold: Literal["zero_order", "linear"] = Field(
@@ -111,12 +219,32 @@ class WindSection(Section):
     car: CarAerodynamics = Field(
         default_factory=CarAerodynamics, description="car geometry and coefficients (§7, §10.3)"
     )
-    moment_reference_height: float = Field(
+    moment_reference_height: Real = Field(
         0.0,
         description="height of the rolling-moment reference point above rail top, m "
         "[default, assumed; §7.1]",
     )
-    bridge_loads: bool = Field(True, description="buffeting and mean loads on the deck (§10)")
+    bridge_loads: Flag = Field(True, description="buffeting and mean loads on the deck (§10)")
+
+    @field_validator("car", mode="before")
+    @classmethod
+    def _car_numbers(cls, value: Any) -> Any:
+        # CarAerodynamics (the API's class, strict) takes its numbers the scenario's way: any
+        # finite number, numpy ones included, as a float. The message starts with the key,
+        # which _describe puts on the path.
+        if not isinstance(value, dict):
+            return value
+        out = dict(value)
+        for name, item in value.items():
+            if name not in CarAerodynamics.model_fields:
+                continue  # the model names unknown keys itself
+            try:
+                out[name] = _real(item)
+            except ValueError as error:
+                raise ValueError(f"{name} = {item!r}: {error}") from None
+            if not math.isfinite(out[name]):
+                raise ValueError(f"{name} = {item!r}: must be a finite number")
+        return out
 
     @model_validator(mode="before")
     @classmethod
@@ -143,69 +271,65 @@ class TrackSection(Section):
         description="'german_low', 'german_high' (§13), 'none', or a CSV file of measured "
         "deviations [default, assumed]",
     )
-    wavelength_min: float = Field(1.0, gt=0, description="shortest irregularity wavelength, m")
-    wavelength_max: float = Field(80.0, gt=0, description="longest irregularity wavelength, m")
+    wavelength_min: Real = Field(1.0, gt=0, description="shortest irregularity wavelength, m")
+    wavelength_max: Real = Field(80.0, gt=0, description="longest irregularity wavelength, m")
     profiles: Literal["s1002_uic60", "lma_60n"] = Field(
         "s1002_uic60",
         description="wheel/rail pair: S1002 on UIC60 (stands in for S1002CN on CHN60) or LMA on "
         "60N (§11, §14)",
     )
-    gauge: float = Field(1.435, gt=0, description="track gauge, m")
-    inclination: float = Field(1.0 / 40.0, ge=0, description="rail inclination (tan), 1:40")
-    friction: float = Field(0.3, gt=0, le=1.0, description="wheel–rail friction coefficient μ")
+    gauge: Real = Field(1.435, gt=0, description="track gauge, m")
+    inclination: Real = Field(1.0 / 40.0, ge=0, description="rail inclination (tan), 1:40")
+    friction: Real = Field(0.3, gt=0, le=1.0, description="wheel–rail friction coefficient μ")
     creep_law: Literal["shen_hedrick_elkins", "fastsim", "linear"] = Field(
         "shen_hedrick_elkins", description="tangential contact model (§14.2–§14.3)"
     )
-    approach_before: float = Field(
+    approach_before: Real = Field(
         60.0, ge=0, description="rigid track before the bridge, m [default, assumed]"
     )
-    approach_after: float = Field(
+    approach_after: Real = Field(
         30.0, ge=0, description="rigid track after the bridge, m [default, assumed]"
     )
-    rail_pads: bool = Field(
+    rail_pads: Flag = Field(
         False,
         description="rail-pad/fastener layer: a moving rail mass per wheel on a pad "
         "spring–damper to the deck (off: rails rigid on the deck) [default, assumed: off]",
     )
-    rail_pad_stiffness_vertical: float | None = Field(
+    rail_pad_stiffness_vertical: MaybeReal = Field(
         None, gt=0, description="pad layer, vertical stiffness per wheel, N/m (unset: 1.478e8)"
     )
-    rail_pad_stiffness_lateral: float | None = Field(
+    rail_pad_stiffness_lateral: MaybeReal = Field(
         None, gt=0, description="pad layer, lateral stiffness per wheel, N/m (unset: 5.26e7)"
     )
-    rail_pad_damping_vertical: float | None = Field(
+    rail_pad_damping_vertical: MaybeReal = Field(
         None, ge=0, description="pad layer, vertical damping per wheel, N·s/m (unset: 1.279e5)"
     )
-    rail_pad_damping_lateral: float | None = Field(
+    rail_pad_damping_lateral: MaybeReal = Field(
         None, ge=0, description="pad layer, lateral damping per wheel, N·s/m (unset: 6.57e4)"
     )
-    rail_mass_vertical: float | None = Field(
+    rail_mass_vertical: MaybeReal = Field(
         None, gt=0, description="pad layer, rail mass per wheel moving vertically, kg (64.6)"
     )
-    rail_mass_lateral: float | None = Field(
+    rail_mass_lateral: MaybeReal = Field(
         None, gt=0, description="pad layer, rail mass per wheel moving laterally, kg (49.8)"
     )
 
-    @model_validator(mode="after")
-    def _band(self) -> TrackSection:
-        if self.wavelength_max <= self.wavelength_min:
-            raise ValueError(
-                f"wavelength_max = {self.wavelength_max} must exceed "
-                f"wavelength_min = {self.wavelength_min}"
-            )
-        return self
+    @classmethod
+    def pad_fields(cls) -> list[str]:
+        """The values of the rail-pad layer (used only with ``rail_pads``)."""
+        return [n for n in cls.model_fields if n.startswith(("rail_pad_", "rail_mass_"))]
 
 
 class SolverSection(Section):
     """Time integration, physics §9 and the integrator of the bridge issue."""
 
-    dt: float = Field(
+    dt: Real = Field(
         1.0e-4, gt=0, description="integration step h, s [default, assumed; §9: 1e-4–5e-4]"
     )
-    rho_inf: float = Field(
+    rho_inf: Real = Field(
         0.9, ge=0, le=1, description="spectral radius at infinity of generalized-α [default]"
     )
-    tolerance: float = Field(
+    tolerance: Real = Field(
         1.0e-7,
         gt=0,
         lt=1,
@@ -213,14 +337,14 @@ class SolverSection(Section):
         "[default, assumed: 1e-7; RMS and maxima of the default run move by < 2e-4 relative "
         "against 1e-9, at half the cost]",
     )
-    max_iterations: int = Field(20, ge=1, description="Newton iterations per step")
-    matrix_reuse_steps: int = Field(
+    max_iterations: Integer = Field(20, ge=1, description="Newton iterations per step")
+    matrix_reuse_steps: Integer = Field(
         20,
         ge=1,
         description="steps a factored Newton matrix is reused while Newton contracts "
         "(1: fresh each step) [default, assumed]",
     )
-    derailment_lift: float = Field(
+    derailment_lift: Real = Field(
         0.025, gt=0, description="wheel lift that stops a run as derailed, m [default, assumed]"
     )
 
@@ -233,61 +357,96 @@ class VehicleSection(Section):
         description="parameter set: 'crh3' (Velaro/ICE3 values, §11), 'ice3_cn' (the second "
         "published set) or a TOML file of railwind.vehicle.VehicleParams",
     )
-    dofs: Literal[35, 42] = Field(35, description="5 DOF per body, or 6 with longitudinal")
-    cars: int = Field(
+    dofs: Annotated[Literal[35, 42], BeforeValidator(_integer)] = Field(
+        35, description="5 DOF per body, or 6 with longitudinal"
+    )
+    cars: Integer = Field(
         1,
         ge=1,
         le=8,
         description="identical cars in the train, car 0 leading; each gets its own wind loads, "
         "partially coherent between cars (§7.5) [paper: one car]",
     )
-    car_spacing: float = Field(
+    car_spacing: Real = Field(
         25.0,
         gt=0,
         description="distance between neighbouring car centres, m [default, assumed: CRH3/Velaro "
         "intermediate car length 24.775 m, §11]; at least the car-body length",
     )
 
+    def parameters(self) -> VehicleParams:
+        """The parameter set ``params`` names (a file is read)."""
+        from railwind.vehicle import VehicleParams
+
+        if self.params in ("crh3", "ice3_cn"):
+            return getattr(VehicleParams, self.params)()
+        return VehicleParams.from_toml(self.params)
+
+    def static_wheel_load(self) -> float:
+        """P0 = g (m_carbody + 2 m_bogie + 4 m_wheelset) / 8, N: one wheel's share of the car."""
+        flat = self.parameters().flat()
+        mass = flat["carbody.mass"] + 2 * flat["bogie.mass"] + 4 * flat["wheelset.mass"]
+        return GRAVITY * mass / 8
+
 
 class BridgeSection(Section):
     """The multi-span box girder (physics §12); unset values take the defaults of
     railwind.bridge.Bridge (data/bridges/default.toml, with provenance)."""
 
-    spans: int | None = Field(None, ge=1, description="number of simply supported spans")
-    span_length: float | None = Field(None, gt=0, description="span between bearings, m")
-    elements_per_span: int | None = Field(None, ge=2, description="FE elements per span")
-    E: float | None = Field(None, gt=0, description="Young's modulus, Pa")
-    I_vertical: float | None = Field(None, gt=0, description="vertical bending inertia, m⁴")
-    I_lateral: float | None = Field(None, gt=0, description="lateral bending inertia, m⁴")
-    J_torsion: float | None = Field(None, gt=0, description="torsion constant, m⁴")
-    mass_per_length: float | None = Field(
+    spans: MaybeInteger = Field(None, ge=1, description="number of simply supported spans")
+    span_length: MaybeReal = Field(None, gt=0, description="span between bearings, m")
+    elements_per_span: MaybeInteger = Field(None, ge=2, description="FE elements per span")
+    E: MaybeReal = Field(None, gt=0, description="Young's modulus, Pa")
+    I_vertical: MaybeReal = Field(None, gt=0, description="vertical bending inertia, m⁴")
+    I_lateral: MaybeReal = Field(None, gt=0, description="lateral bending inertia, m⁴")
+    J_torsion: MaybeReal = Field(None, gt=0, description="torsion constant, m⁴")
+    mass_per_length: MaybeReal = Field(
         None, gt=0, description="mass per length incl. second-stage dead load, kg/m"
     )
-    damping_ratio: float | None = Field(None, ge=0, lt=1, description="modal damping ratio")
-    cutoff_hz: float | None = Field(None, gt=0, description="highest mode kept, Hz")
-    track_offset: float | None = Field(
-        None, description="lateral position of the loaded track's centre, m (+ left)"
+    damping_ratio: MaybeReal = Field(None, ge=0, lt=1, description="modal damping ratio")
+    cutoff_hz: MaybeReal = Field(None, gt=0, description="highest mode kept, Hz")
+    track_offset: MaybeReal = Field(
+        None,
+        ge=-6.0,
+        le=6.0,
+        description="lateral position of the loaded track's centre, m (+ left); on the deck, "
+        "whose width is 12 m (data/bridges/default.toml)",
     )
+
+    def resolved(self) -> dict[str, Any]:
+        """Every bridge parameter, the unset ones at the defaults of railwind.bridge.Bridge."""
+        from railwind.bridge import Bridge
+
+        return Bridge(**{k: v for k, v in self.model_dump().items() if v is not None}).resolved()
 
 
 class RunSection(Section):
     """What runs: speed, record window, seed."""
 
-    speed: float = Field(60.0, gt=0, description="running speed V, m/s [paper base case]")
-    seed: int = Field(0, ge=0, lt=2**64, description="seed of every random stream of the run")
+    speed: Real = Field(60.0, gt=0, description="running speed V, m/s [paper base case]")
+    seed: Integer = Field(0, ge=0, lt=2**64, description="seed of every random stream of the run")
 
 
 class OutputSection(Section):
     """What a run writes."""
 
-    sample_rate: float = Field(200.0, gt=0, description="sampling rate of the written channels, Hz")
-    report_span: int | None = Field(
+    sample_rate: Real = Field(
+        200.0,
+        ge=MIN_SAMPLE_RATE,
+        description="sampling rate of the written channels, Hz: at least twice the Sperling "
+        "band's 40 Hz, at most 1/solver.dt and a whole number of steps per sample, with at "
+        "least MIN_WINDOW_SAMPLES samples in the time on the bridge",
+    )
+    report_span: MaybeInteger = Field(
         None, ge=0, description="span whose mid-span is reported (default: the middle one)"
     )
-    sperling_segment: float = Field(
-        5.0, gt=0, description="segment length of the Sperling FFT, s (GB/T 5599-2019)"
+    sperling_segment: Real = Field(
+        5.0,
+        ge=1.0 / SPERLING_BAND[0],
+        description="segment length of the Sperling FFT, s (GB/T 5599-2019); at least 2 s, "
+        "whose first line is the 0.5 Hz start of the Sperling band",
     )
-    figures: bool = Field(True, description="write PNG figures")
+    figures: Flag = Field(True, description="write PNG figures")
 
 
 class Scenario(Section):
@@ -301,6 +460,30 @@ class Scenario(Section):
     run: RunSection = Field(default_factory=RunSection)
     output: OutputSection = Field(default_factory=OutputSection)
 
+    # -- checks across fields: each names every field it involves -----------------------------
+
+    @model_validator(mode="after")
+    def _band(self) -> Scenario:
+        t = self.track
+        if t.wavelength_max <= t.wavelength_min:
+            raise ValueError(
+                f"track.wavelength_max = {t.wavelength_max} m must exceed "
+                f"track.wavelength_min = {t.wavelength_min} m"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _wind_above_ground(self) -> Scenario:
+        from railwind.wind.spectra import terrain_parameters
+
+        z0 = terrain_parameters(self.wind.terrain).z0
+        if self.wind.z <= z0:
+            raise ValueError(
+                f"wind.z = {self.wind.z} m must be above the roughness length z0 = {z0} m of "
+                f"wind.terrain = {self.wind.terrain!r} (the log profile starts there)"
+            )
+        return self
+
     @model_validator(mode="after")
     def _steps_fit(self) -> Scenario:
         ratio = self.wind.dt_w / self.solver.dt
@@ -312,16 +495,55 @@ class Scenario(Section):
         return self
 
     @model_validator(mode="after")
-    def _car_fits_bridge(self) -> Scenario:
-        from railwind.bridge import Bridge
+    def _records_fit(self) -> Scenario:
+        rate, dt = self.output.sample_rate, self.solver.dt
+        steps = 1.0 / (rate * dt)  # integration steps per recorded sample
+        if steps < 1.0 - 1e-9:
+            raise ValueError(
+                f"output.sample_rate = {rate:g} Hz is above 1/solver.dt = {1.0 / dt:g} Hz: the "
+                "channels are recorded at most once per integration step"
+            )
+        if abs(steps - round(steps)) > 1e-9 * steps:
+            low, high = (1.0 / (dt * n) for n in (math.ceil(steps), math.floor(steps)))
+            raise ValueError(
+                f"output.sample_rate = {rate:g} Hz must record every whole number of steps of "
+                f"solver.dt = {dt:g} s, but 1/(output.sample_rate × solver.dt) = {steps:.4g}; "
+                f"the nearest rates are {low:.6g} and {high:.6g} Hz"
+            )
+        return self
 
-        set_values = {k: v for k, v in self.bridge.model_dump().items() if v is not None}
-        spec = Bridge(**set_values).resolved()
-        length = spec["spans"] * spec["span_length"]
+    @model_validator(mode="after")
+    def _fits_the_crossing(self) -> Scenario:
+        spec = self.bridge.resolved()
+        spans, length = spec["spans"], spec["spans"] * spec["span_length"]
+        bridge = f"bridge.spans × bridge.span_length = {length:g} m"
         if self.wind.car.length > length:
             raise ValueError(
-                f"wind.car.length = {self.wind.car.length} m is longer than the bridge, "
-                f"bridge.spans × bridge.span_length = {length} m"
+                f"wind.car.length = {self.wind.car.length} m is longer than the bridge, {bridge}"
+            )
+        span = self.output.report_span
+        if span is not None and span >= spans:
+            raise ValueError(
+                f"output.report_span = {span} must name one of the bridge.spans = {spans} spans "
+                f"(0 to {spans - 1})"
+            )
+        t, speed = self.track, self.run.speed
+        crossing = (t.approach_before + length + t.approach_after) / speed
+        if self.wind.dt_w > crossing / MIN_WIND_INTERVALS:
+            raise ValueError(
+                f"wind.dt_w = {self.wind.dt_w:g} s leaves fewer than {MIN_WIND_INTERVALS} "
+                f"wind-load steps in the crossing, (track.approach_before + {bridge} + "
+                f"track.approach_after) / run.speed = {crossing:.4g} s: at most "
+                f"{crossing / MIN_WIND_INTERVALS:.4g} s"
+            )
+        on_bridge = length / speed
+        if self.output.sample_rate * on_bridge < MIN_WINDOW_SAMPLES:
+            raise ValueError(
+                f"output.sample_rate = {self.output.sample_rate:g} Hz records "
+                f"{self.output.sample_rate * on_bridge:.3g} samples while the car is on the "
+                f"bridge ({bridge} at run.speed = {speed:g} m/s, {on_bridge:.4g} s), fewer "
+                f"than the {MIN_WINDOW_SAMPLES} the indices need: at least "
+                f"{MIN_WINDOW_SAMPLES / on_bridge:.4g} Hz"
             )
         return self
 
@@ -333,6 +555,52 @@ class Scenario(Section):
                 f"vehicle.car_spacing = {v.car_spacing} m is shorter than the car, "
                 f"wind.car.length = {self.wind.car.length} m: the cars would overlap"
             )
+        return self
+
+    @model_validator(mode="after")
+    def _field_spacing_in_use(self) -> Scenario:
+        # its upper limit is checked where the field is planned (wind.line_field), before the run
+        w = self.wind
+        if w.field_spacing is not None and w.car_load_model != "field":
+            raise ValueError(
+                f"wind.field_spacing = {w.field_spacing} is set but wind.car_load_model = "
+                f"{w.car_load_model!r}: the load points belong to 'field' (set it, or leave the "
+                "spacing out)"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _pads_in_use(self) -> Scenario:
+        t = self.track
+        given = [name for name in TrackSection.pad_fields() if getattr(t, name) is not None]
+        if given and not t.rail_pads:
+            raise ValueError(
+                f"track.{given[0]} = {getattr(t, given[0])} is set but track.rail_pads = false: "
+                "the pad layer is off (set track.rail_pads = true, or leave the value out)"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _pads_carry_the_car(self) -> Scenario:
+        if not self.track.rail_pads:
+            return self
+        load = self.vehicle.static_wheel_load()
+        pushes = {
+            "vertical": (load, "P0"),
+            "lateral": (load * PAD_CONTACT_SLOPE, f"P0 × tan γ0 = P0 × {PAD_CONTACT_SLOPE}"),
+        }
+        for direction, (force, what) in pushes.items():
+            name = f"rail_pad_stiffness_{direction}"
+            stiffness = getattr(self.track, name) or PAD_STIFFNESS_DEFAULT[direction]
+            limit = PAD_DEFLECTION[direction]
+            if force / stiffness > limit:
+                raise ValueError(
+                    f"track.{name} = {stiffness:g} N/m is too soft: under {what} (P0 = "
+                    f"{load / 1e3:.4g} kN, the static wheel load of vehicle.params = "
+                    f"{self.vehicle.params!r}) the rail would deflect "
+                    f"{force / stiffness * 1e3:.3g} mm, more than {limit * 1e3:g} mm; "
+                    f"at least {force / limit:.3g} N/m"
+                )
         return self
 
     # -- construction -------------------------------------------------------------------------
@@ -353,28 +621,43 @@ class Scenario(Section):
 
     @classmethod
     def from_toml(cls, path: str | Path) -> Scenario:
-        """A scenario from a TOML file; missing keys take their defaults."""
+        """A scenario from a TOML file (UTF-8); missing keys take their defaults."""
         path = Path(path)
         try:
-            data = tomllib.loads(path.read_text(encoding="utf-8"))
+            raw = path.read_bytes()
         except OSError as error:
             raise ConfigError(f"cannot read scenario file {path}: {error.strerror}") from None
+        try:
+            data = tomllib.loads(raw.decode("utf-8"))
+        except UnicodeDecodeError as error:
+            line = raw[: error.start].count(b"\n") + 1
+            raise ConfigError(
+                f"{path}: not UTF-8 text: byte {raw[error.start]:#04x} at line {line}; "
+                "scenario files are TOML in UTF-8"
+            ) from None
         except tomllib.TOMLDecodeError as error:
             raise ConfigError(f"{path}: not valid TOML: {error}") from None
         return cls.from_dict(data, source=str(path))
 
     def with_values(self, values: dict[str, Any]) -> Scenario:
-        """A copy with dotted keys replaced, e.g. ``{"wind.U": 30.0, "run.speed": 40.0}``."""
+        """A copy with dotted keys replaced, e.g. ``{"wind.U": 30.0, "run.speed": 40.0}``.
+        Each key names one value: an unknown key or a section is refused, naming it."""
         data = self.model_dump()
         for key, value in values.items():
             node = data
-            *parents, leaf = key.split(".")
+            *parents, leaf = _split_key(key)
             for part in parents:
                 if not isinstance(node.get(part), dict):
-                    raise ConfigError(f"unknown scenario key {key!r}")
+                    raise ConfigError(_unknown(key, "--set: unknown scenario key"))
                 node = node[part]
             if leaf not in node:
-                raise ConfigError(f"unknown scenario key {key!r}")
+                raise ConfigError(_unknown(key, "--set: unknown scenario key"))
+            if isinstance(node[leaf], dict):
+                first = next(iter(node[leaf]))
+                raise ConfigError(
+                    f"--set: {key!r} is a section, not a value: set its keys one by one, "
+                    f"e.g. {key}.{first}"
+                )
             node[leaf] = value
         return type(self).from_dict(data, source="--set")
 
@@ -394,6 +677,8 @@ def parse_assignment(text: str) -> tuple[str, Any]:
     key, sep, raw = text.partition("=")
     if not sep or not key.strip():
         raise ConfigError(f"--set expects key=value, got {text!r}")
+    if not raw.strip():
+        raise ConfigError(f"--set {key.strip()}: no value after '=', got {text!r}")
     try:
         value = tomllib.loads(f"v = {raw.strip()}")["v"]
     except tomllib.TOMLDecodeError:
@@ -401,18 +686,61 @@ def parse_assignment(text: str) -> tuple[str, Any]:
     return key.strip(), value
 
 
+def parse_assignments(texts: list[str] | None) -> dict[str, Any]:
+    """Every ``--set key=value`` of a command line by key; a key given twice is refused, as
+    one of its values would be dropped silently."""
+    values: dict[str, Any] = {}
+    for text in texts or []:
+        key, value = parse_assignment(text)
+        if key in values:
+            raise ConfigError(f"--set {key} given twice ({values[key]!r} and {value!r})")
+        values[key] = value
+    return values
+
+
+def dotted_keys(model: type[BaseModel] | None = None) -> list[str]:
+    """Every value's dotted key (``"wind.U"``, ``"wind.car.length"``, …) of the scenario."""
+    model = Scenario if model is None else model
+    keys = []
+    for name, info in model.model_fields.items():
+        kind = info.annotation
+        if isinstance(kind, type) and issubclass(kind, BaseModel):
+            keys += [f"{name}.{key}" for key in dotted_keys(kind)]
+        else:
+            keys.append(name)
+    return keys
+
+
+def _split_key(key: Any) -> list[str]:
+    if not isinstance(key, str) or not key:
+        raise ConfigError(f"--set: a scenario key is a dotted name such as 'wind.U', got {key!r}")
+    return key.split(".")
+
+
+def _unknown(key: str, what: str) -> str:
+    """``what 'key'``, with the nearest known key if one is close."""
+    near = difflib.get_close_matches(key, dotted_keys(), n=1, cutoff=0.7)
+    return f"{what} {key!r}" + (f" (did you mean {near[0]!r}?)" if near else "")
+
+
 def _describe(error: ValidationError, source: str) -> str:
+    """One line per error, joined by "; ": the source, the dotted path, the value and why."""
     lines = []
     for item in error.errors():
-        path = ".".join(str(p) for p in item["loc"]) or "(root)"
+        path = ".".join(str(p) for p in item["loc"])
+        message = item["msg"].removeprefix("Value error, ")
+        given = item.get("input")
         if item["type"] == "extra_forbidden":
-            lines.append(f"{source}: unknown key {path!r}")
-        elif not item["loc"] or isinstance(item.get("input"), dict):
-            # a check across keys names them itself; the input is a whole section
-            prefix = "" if not item["loc"] else f"{path}: "
-            lines.append(f"{source}: {prefix}{item['msg'].removeprefix('Value error, ')}")
+            lines.append(f"{source}: {_unknown(path, 'unknown key')}")
+        elif not path:
+            lines.append(f"{source}: {message}")  # a check across fields names them itself
+        elif isinstance(given, dict | BaseModel):
+            # a section's own check; one that names one of its keys first gets the full path
+            key = message.split(" = ", 1)[0]
+            joint = "." if key.isidentifier() and " = " in message else ": "
+            lines.append(f"{source}: {path}{joint}{message}")
         else:
-            lines.append(f"{source}: {path} = {item.get('input')!r}: {item['msg']}")
+            lines.append(f"{source}: {path} = {given!r}: {message}")
     return "; ".join(lines)
 
 

@@ -11,10 +11,18 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from railwind.errors import ConfigError
+from railwind.output import replaced_file
 from railwind.wind.coherence import check_form, fit_alpha0, fit_polynomial, running_coherence
 from railwind.wind.forces import CarAerodynamics, car_force_spectra
 from railwind.wind.scf import SCF_FORMS, scf
-from railwind.wind.spectra import DEFAULT_DECAY, friction_velocity, ground_spectrum
+from railwind.wind.spectra import (
+    DEFAULT_DECAY,
+    flow_value,
+    friction_velocity,
+    ground_spectrum,
+    terrain_parameters,
+)
 
 #: Frequencies of the printed table, Hz (those of the specification's reference tables).
 TABLE_FREQUENCIES = (0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0)
@@ -29,7 +37,12 @@ COMPARED_COHERENCES = ("cospectrum", "magnitude", "exponential", "polynomial")
 @dataclass(frozen=True)
 class WindCase:
     """One wind case: mean wind ``U`` at height ``z``, vehicle speed ``V``, car length ``L``;
-    ``form``: the SCF form of the force spectra (:func:`railwind.wind.scf.scf`)."""
+    ``form``: the SCF form of the force spectra (:func:`railwind.wind.scf.scf`).
+
+    Every value is checked as the scenario checks its field (``U``: wind.U, ``V``: run.speed,
+    ``z``: wind.z, above the terrain's roughness length, ``L``: wind.car.length, ``C``:
+    wind.decay, ``terrain``, ``form``); a :class:`~railwind.errors.ConfigError` message begins
+    with the field's name, which is also the option of ``railwind wind``."""
 
     U: float = 25.0
     V: float = 60.0
@@ -40,7 +53,21 @@ class WindCase:
     form: str = "cospectrum"
 
     def __post_init__(self) -> None:
-        check_form(self.form, SCF_FORMS)
+        for name in ("U", "V", "z", "L", "C"):
+            object.__setattr__(self, name, flow_value(name, getattr(self, name)))
+        try:
+            z0 = terrain_parameters(self.terrain).z0
+        except ConfigError as error:
+            raise ConfigError(f"terrain: {error}") from None
+        if self.z <= z0:
+            raise ConfigError(
+                f"z = {self.z:g} m must be above the roughness length z0 = {z0:g} m of terrain "
+                f"{self.terrain}"
+            )
+        try:
+            check_form(self.form, SCF_FORMS)
+        except ConfigError as error:
+            raise ConfigError(f"form: {error}") from None
 
     @property
     def flow(self) -> dict:
@@ -61,9 +88,11 @@ class WindReport:
         self.units[name] = unit
 
     def write_csv(self, path: Path) -> Path:
-        """Writes every column, one row per frequency; the header carries the units."""
+        """Writes every column, one row per frequency; the header carries the units. The file
+        replaces ``path`` in one rename (:func:`railwind.output.replaced_file`)."""
         names = list(self.columns)
-        with path.open("w", newline="") as handle:
+        path = Path(path)
+        with replaced_file(path) as temporary, temporary.open("w", newline="") as handle:
             writer = csv.writer(handle)
             writer.writerow([f"{name} [{self.units[name]}]" for name in names])
             writer.writerows(np.column_stack([self.columns[k] for k in names]).tolist())
