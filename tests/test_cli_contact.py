@@ -21,5 +21,7 @@ def test_contact_writes_geometry_and_conicity(tmp_path):
 def test_contact_reports_a_bad_profile(tmp_path):
     bad = tmp_path / "bad.prw"
     bad.write_text("header.begin\n type = 1\nheader.end\n")
-    result = CliRunner().invoke(app, ["contact", "--wheel", str(bad), "--out", str(tmp_path)])
-    assert result.exit_code == 2 and "bad.prw" in result.output
+    out = tmp_path / "out"  # not the profile's folder, which holds another file
+    result = CliRunner().invoke(app, ["contact", "--wheel", str(bad), "--out", str(out)])
+    assert result.exit_code == 2 and "bad.prw" in result.output and "--out" not in result.output
+    assert not out.exists()

@@ -11,13 +11,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from railwind.output import replaced_file
 from railwind.wind.report import WindReport, coherence_curves
 
 
 def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    """Writes ``fig`` to ``path`` in one rename (a study's folder is read while it grows) and
+    closes it, also on failure."""
+    path = Path(path)
+    try:
+        fig.tight_layout()
+        with replaced_file(path) as temporary:
+            fig.savefig(temporary, dpi=130)
+    finally:
+        plt.close(fig)
     return path
 
 
