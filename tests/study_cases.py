@@ -1,5 +1,10 @@
 """Evaluators for the study tests: module-level, so that pool and Dask workers import them."""
 
+import os
+import signal
+import time
+from pathlib import Path
+
 import numpy as np
 
 import railwind.wind as w
@@ -69,3 +74,46 @@ def synthetic_case(base, case):
 def derailing_case(base, case):
     """:func:`synthetic_case` with the derailment of :func:`derails_at_80`."""
     return derails_at_80(case)
+
+
+def sleeping_case(base, case):
+    """:func:`synthetic_case` after ``RAILWIND_TEST_SLEEP`` seconds (default 3): a case slow
+    enough to be caught running. Touches ``<RAILWIND_TEST_STARTED>/<case>`` when it starts."""
+    started = os.environ.get("RAILWIND_TEST_STARTED")
+    if started:
+        (Path(started) / case.name).touch()
+    time.sleep(float(os.environ.get("RAILWIND_TEST_SLEEP", "3")))
+    return synthetic_case(base, case)
+
+
+def timed_summary(case):
+    """:func:`synthetic_summary` laid out as a run's flattened summary (status first, the
+    timing between the indices and the seed), with wall-clock ``timing.*`` entries that
+    differ from one call to the next, as a real run's do."""
+    indices = synthetic_summary(case)
+    first = dict(list(indices.items())[:5])
+    rest = dict(list(indices.items())[5:])
+    timing = {"timing.wall_s": time.perf_counter(), "timing.steps": 1000}
+    return {"status": "completed", "detail": "", **first, **timing, **rest, "seed": case.seed}
+
+
+def timed_case(base, case):
+    """:func:`timed_summary` in the place of :func:`railwind.study.simulate_case`."""
+    return timed_summary(case)
+
+
+#: The case in which :func:`interrupting_case` presses Ctrl-C.
+INTERRUPT_AT = "speed=50-scf-s0"
+
+
+def interrupting(case):
+    """:func:`timed_summary`, and in case :data:`INTERRUPT_AT` a SIGINT to the study leader
+    (the pid in ``RAILWIND_TEST_LEADER``), as a Ctrl-C while that case runs."""
+    if case.name == INTERRUPT_AT:
+        os.kill(int(os.environ["RAILWIND_TEST_LEADER"]), signal.SIGINT)
+    return timed_summary(case)
+
+
+def interrupting_case(base, case):
+    """:func:`interrupting` in the place of :func:`railwind.study.simulate_case`."""
+    return interrupting(case)

@@ -101,16 +101,47 @@ def test_a_derailed_run_keeps_its_status_and_results_and_is_not_rerun(tmp_path):
     assert _summaries(again) == _summaries(results)
 
 
-def test_a_case_file_of_another_layout_is_run_again(tmp_path):
+def _without(data, key):
+    return json.dumps({k: v for k, v in data.items() if k != key})
+
+
+#: Stored case files of another layout or version, made from this version's file.
+FOREIGN_CASE_FILES = {
+    "unknown-key": lambda d: json.dumps(d | {"case": d["case"] | {"colour": "red"}}),
+    "no-name": lambda d: json.dumps(d | {"case": {"values": d["case"]["values"]}}),
+    "no-case": lambda d: _without(d, "case"),
+    "no-status": lambda d: _without(d, "status"),
+    "case-a-list": lambda d: json.dumps(d | {"case": ["only", {}, True, 0]}),
+    "case-a-string": lambda d: json.dumps(d | {"case": "only"}),
+    "summary-a-list": lambda d: json.dumps(d | {"summary": [1, 2]}),
+    "error-a-dict": lambda d: json.dumps(d | {"error": {"why": 1}}),
+    "a-list": lambda d: json.dumps([d]),
+    "a-string": lambda d: json.dumps("ok"),
+    "null": lambda d: "null",
+    "not-json": lambda d: "{ truncated",
+    "empty": lambda d: "",
+    "not-utf8": lambda d: b"\xff\xfe{}",
+}
+
+
+@pytest.mark.parametrize("rewrite", FOREIGN_CASE_FILES.values(), ids=FOREIGN_CASE_FILES.keys())
+def test_a_case_file_of_another_layout_or_version_is_run_again(tmp_path, rewrite):
     case = Case("only", {"run.speed": 40.0})
-    run_cases([case], study_cases.car_load_stats, tmp_path)
+    (first,) = run_cases([case], study_cases.car_load_stats, tmp_path)
     path = tmp_path / "cases" / "only.json"
-    data = json.loads(path.read_text())
-    data["case"]["colour"] = "red"
-    path.write_text(json.dumps(data))
-    results = run_cases([case], study_cases.car_load_stats, tmp_path)
-    assert results[0].status == "ok"
-    assert "colour" not in json.loads(path.read_text())["case"]
+    text = rewrite(json.loads(path.read_text()))
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    calls = []
+
+    def counting(c):
+        calls.append(c.name)
+        return study_cases.car_load_stats(c)
+
+    (result,) = run_cases([case], counting, tmp_path)
+    assert calls == ["only"]  # run again, not crashed on, not taken from the file
+    assert result.status == "ok" and result.summary == first.summary
+    stored = json.loads(path.read_text())
+    assert stored["case"] == {"name": "only", "values": {"run.speed": 40.0}, "scf": True, "seed": 0}
 
 
 def test_changed_overrides_are_not_taken_from_disk(tmp_path):

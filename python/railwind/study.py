@@ -4,28 +4,47 @@ interruption, on a local process pool or a Dask distributed cluster (architectur
 A study is a list of :class:`Case` (a name, dotted scenario overrides, the SCF switch and a
 seed) and an *evaluator*: a module-level function ``evaluate(case) -> dict`` of plain numbers
 that the workers import by name. :func:`run_cases` skips the cases whose result file already
-holds a finished result, submits the others, writes each result to ``cases/<name>.json`` the
-moment it arrives (write to a temporary file, then rename), records a failing case with its
-error and goes on. Results are returned in case order, so they do not depend on the number of
-workers or on the order in which cases finish; every random stream is tied to the case's seed.
+holds a finished result, submits the others (no more at a time than there are workers),
+writes each result to ``cases/<name>.json`` the moment it arrives (write to a temporary file,
+then rename), records a failing case with its error and goes on. Results are returned in case
+order, so they do not depend on the number of workers or on the order in which cases finish;
+every random stream is tied to the case's seed.
+
+Stopping: on Ctrl-C (SIGINT) the leader submits nothing new, waits for the running cases,
+stores them and raises :class:`StudyInterrupted`; running the same study again resumes it.
+A second Ctrl-C abandons the running cases (the pool's workers are killed). The pool's
+workers ignore SIGINT and die with their leader (:mod:`railwind._pool`). On a Dask cluster
+as many cases are in flight as the cluster had threads when the study started; on Ctrl-C
+the study waits for them and keeps what arrives, and a second Ctrl-C cancels them.
+
+A stored case file that cannot be read as this version's layout (not JSON, not an object,
+unknown or missing fields) is not an error: the case is run again and the file replaced.
+
+The tables (:func:`case_rows`, :func:`aggregate`, :func:`deviations`) hold the physics only;
+the wall-clock facts of each run (its summary's ``timing.*``) go to a table of their own, so
+that a resumed study's tables equal those of a study run at one go, bit for bit.
 
 The case matrices of the paper's three studies (physics §16) are :func:`case_matrix`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
-import multiprocessing
 import os
+import signal
 import tempfile
+import threading
 import traceback
-from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
 from dataclasses import asdict, dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
+from railwind import _checks, _pool
 from railwind.errors import ConfigError
 
 Evaluator = Callable[["Case"], dict[str, Any]]
@@ -76,21 +95,42 @@ class CaseResult:
     error: str = ""
 
 
+class StudyInterrupted(KeyboardInterrupt):
+    """A study stopped by Ctrl-C before every case was stored: ``stored`` of ``total`` cases
+    are on disk; running the same study again resumes it. ``aborted``: a second Ctrl-C
+    abandoned the cases that were running."""
+
+    def __init__(self, stored: int, total: int, *, aborted: bool = False) -> None:
+        self.stored, self.total, self.aborted = stored, total, aborted
+        how = "aborted" if aborted else "stopped"
+        super().__init__(
+            f"{how}: {stored} of {total} cases stored, {total - stored} left; "
+            "run the same study again to resume"
+        )
+
+
 def case_matrix(study: str, *, seeds: int = 1) -> list[Case]:
     """The cases of ``study`` (one of :data:`STUDIES`), each with and without SCF, for seeds
     ``0..seeds−1``. Names are stable: ``<key>=<value>,…-scf|noscf-s<seed>``."""
     if study not in STUDIES:
         raise ConfigError(f"unknown study {study!r}; expected one of {', '.join(STUDIES)}")
-    if int(seeds) != seeds or seeds < 1:
-        raise ConfigError(f"seeds must be a positive integer, got {seeds!r}")
+    seeds = _checks.integer("seeds", seeds, ge=1)
     cases = []
     for values in STUDIES[study]:
         label = ",".join(f"{k.split('.')[-1]}={v:g}" for k, v in values.items())
-        for seed in range(int(seeds)):
+        for seed in range(seeds):
             for scf in (True, False):
                 tag = "scf" if scf else "noscf"
                 cases.append(Case(f"{label}-{tag}-s{seed}", dict(values), scf, seed))
     return cases
+
+
+def case_keys(study: str) -> set[str]:
+    """The scenario keys that every case of ``study`` sets: its swept keys, the SCF switch
+    and the seed. A base-scenario value of one of them would be replaced without a word."""
+    if study not in STUDIES:
+        raise ConfigError(f"unknown study {study!r}; expected one of {', '.join(STUDIES)}")
+    return {key for values in STUDIES[study] for key in values} | {"wind.scf", "run.seed"}
 
 
 def run_cases(
@@ -108,11 +148,15 @@ def run_cases(
     ``fingerprint`` names what else the results depend on (the base scenario, the code's
     version: :func:`fingerprint`); a stored case with another one is stale and runs again.
 
-    ``workers`` > 1 uses a local process pool (start method ``forkserver``, one native thread
-    per worker); ``scheduler`` (a Dask scheduler address such as ``tcp://host:8786``) sends the
-    cases to that Dask cluster instead. ``progress`` is called once per finished case (also
-    for the ones found finished on disk).
+    ``workers`` (an integer >= 1) > 1 uses a local process pool (:mod:`railwind._pool`, one
+    native thread per worker); ``scheduler`` (a Dask scheduler address such as
+    ``tcp://host:8786``) sends the cases to that Dask cluster instead. ``progress`` is called
+    once per finished case (also for the ones found finished on disk).
+
+    Raises :class:`StudyInterrupted` (a ``KeyboardInterrupt``) after Ctrl-C, once the running
+    cases are stored (see the module).
     """
+    workers = _checks.integer("workers", workers, ge=1)
     names = [c.name for c in cases]
     if len(set(names)) != len(names):
         raise ConfigError("case names must be unique")
@@ -123,19 +167,25 @@ def run_cases(
         if progress:
             progress(result)
     todo = [c for c in cases if c.name not in done]
-    for result in _execute(todo, evaluate, workers, scheduler):
-        _store(folder, result, fingerprint)
-        done[result.case.name] = result
-        if progress:
-            progress(result)
+    with _stop_on_sigint() as stop:
+        try:
+            with contextlib.closing(_execute(todo, evaluate, workers, scheduler, stop)) as runs:
+                for result in runs:
+                    _store(folder, result, fingerprint)
+                    done[result.case.name] = result
+                    if progress:
+                        progress(result)
+        except KeyboardInterrupt:  # a second Ctrl-C: the running cases are abandoned
+            raise StudyInterrupted(len(done), len(cases), aborted=True) from None
+    if len(done) < len(cases):
+        raise StudyInterrupted(len(done), len(cases))
     return [done[name] for name in names]
 
 
 def evaluate_safely(evaluate: Evaluator, case: Case) -> CaseResult:
-    """Runs one case in a worker; any exception becomes a ``failed`` result with its message.
-    A summary whose ``status`` is not ``"completed"`` (a run that derailed or diverged) keeps
-    that status, its ``detail`` as the error, and what it computed."""
-    os.environ["RAILWIND_THREADS"] = "1"  # workers × threads must not exceed the machine
+    """Runs one case; any exception becomes a ``failed`` result with its message. A summary
+    whose ``status`` is not ``"completed"`` (a run that derailed or diverged) keeps that
+    status, its ``detail`` as the error, and what it computed."""
     try:
         summary = json.loads(json.dumps(evaluate(case)))
     except Exception as error:  # a failing case is recorded, the study goes on
@@ -147,46 +197,144 @@ def evaluate_safely(evaluate: Evaluator, case: Case) -> CaseResult:
     return CaseResult(case, "ok", summary=summary)
 
 
+@contextlib.contextmanager
+def _stop_on_sigint() -> Iterator[threading.Event]:
+    """An event that the first SIGINT sets (submit no more cases); the next SIGINT raises
+    ``KeyboardInterrupt``. Outside the main thread, where no handler can be set, SIGINT keeps
+    its usual meaning."""
+    stop = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+
+    def handler(signum, frame):
+        if stop.is_set():
+            raise KeyboardInterrupt
+        stop.set()
+        # os.write, not print: the handler may run while the main thread is printing
+        os.write(2, b"\nstopping: the running cases finish and are stored; Ctrl-C again aborts\n")
+
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield stop
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def _execute(
-    cases: Iterable[Case], evaluate: Evaluator, workers: int, scheduler: str | None
-) -> Iterable[CaseResult]:
-    cases = list(cases)
+    cases: list[Case],
+    evaluate: Evaluator,
+    workers: int,
+    scheduler: str | None,
+    stop: threading.Event,
+) -> Iterator[CaseResult]:
+    """The results of ``cases`` as they finish, until they are all done or ``stop`` is set
+    and the running ones are done."""
     if not cases:
         return
     if scheduler is not None:
-        client = _dask_client(scheduler)
-        try:
-            yield from _execute_on(client.get_executor(pure=False), cases, evaluate)
-        finally:
-            client.close()
+        yield from _execute_on_dask(cases, evaluate, scheduler, stop)
     elif workers > 1:
-        context = multiprocessing.get_context("forkserver")
-        with ProcessPoolExecutor(max_workers=int(workers), mp_context=context) as pool:
-            yield from _execute_on(pool, cases, evaluate)
+        yield from _execute_on_pool(cases, evaluate, workers, stop)
     else:
         for case in cases:
+            if stop.is_set():
+                return
             yield evaluate_safely(evaluate, case)
 
 
-def _execute_on(executor: Executor, cases: list[Case], evaluate: Evaluator):
-    futures: list[Future] = [executor.submit(evaluate_safely, evaluate, c) for c in cases]
+def _execute_on_pool(
+    cases: list[Case], evaluate: Evaluator, workers: int, stop: threading.Event
+) -> Iterator[CaseResult]:
+    pool = _pool.start(workers)
     try:
-        for future in as_completed(futures):
-            yield future.result()
+        submit = partial(_pool.submit, pool)
+        yield from _execute_on(submit, partial(evaluate_safely, evaluate), cases, workers, stop)
+    except BaseException:  # aborted: end the running cases now, leave no worker behind
+        _pool.kill(pool)
+        raise
     finally:
-        for future in futures:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _execute_on_dask(
+    cases: list[Case], evaluate: Evaluator, scheduler: str, stop: threading.Event
+) -> Iterator[CaseResult]:
+    client = _dask_client(scheduler)
+    try:
+        slots = max(1, sum(client.nthreads().values()))
+        executor: Executor = client.get_executor(pure=False)
+        run = partial(_evaluate_on_dask, evaluate)
+        yield from _execute_on(executor.submit, run, cases, slots, stop)
+    finally:
+        client.close()
+
+
+def _evaluate_on_dask(evaluate: Evaluator, case: Case) -> CaseResult:
+    """:func:`evaluate_safely` on a Dask worker, with one native thread per task."""
+    os.environ["RAILWIND_THREADS"] = "1"  # tasks × threads must not exceed the machine
+    return evaluate_safely(evaluate, case)
+
+
+def _execute_on(
+    submit: Callable[..., Future],
+    run: Callable[[Case], CaseResult],
+    cases: list[Case],
+    slots: int,
+    stop: threading.Event,
+) -> Iterator[CaseResult]:
+    """Keeps ``slots`` cases in flight (so that a stop leaves nothing queued) and yields each
+    result as it arrives; what is still in flight when the consumer quits is cancelled."""
+    waiting = iter(cases)
+    running: set[Future] = set()
+    try:
+        while True:
+            while len(running) < slots and not stop.is_set():
+                case = next(waiting, None)
+                if case is None:
+                    break
+                running.add(submit(run, case))
+            if not running:
+                return
+            finished, running = wait(running, return_when=FIRST_COMPLETED)
+            for future in finished:
+                yield future.result()
+    finally:
+        for future in running:
             future.cancel()
 
 
 def _dask_client(scheduler: str):
     try:
-        from distributed import Client
-    except ImportError:
-        raise ConfigError("--scheduler needs Dask: pip install 'railwind[dask]'") from None
+        address = scheduler_address(scheduler)
+    except ConfigError as error:
+        raise ConfigError(f"scheduler: {error}") from None
+    from distributed import Client
+
     try:
-        return Client(scheduler, timeout="10s")
+        return Client(address, timeout="10s")
     except OSError as error:
         raise ConfigError(f"cannot reach the Dask scheduler {scheduler!r}: {error}") from None
+
+
+def scheduler_address(address: str) -> str:
+    """``address`` if it reads as a Dask scheduler address (``tcp://host:8786``, ``host:8786``,
+    ``tls://…``, ``inproc://…``); the ``ConfigError`` says why not."""
+    try:
+        from distributed.comm import parse_address, parse_host_port
+        from distributed.comm.registry import get_backend
+    except ImportError:
+        raise ConfigError("a Dask cluster needs Dask: pip install 'railwind[dask]'") from None
+    try:
+        scheme, location = parse_address(address)
+        get_backend(scheme)
+        if scheme in ("tcp", "tls", "ws", "wss", "ucx"):
+            parse_host_port(location)
+    except (TypeError, ValueError) as error:
+        raise ConfigError(
+            f"{address!r} is not a Dask scheduler address ({error}); expected e.g. tcp://host:8786"
+        ) from None
+    return address
 
 
 def fingerprint(base: dict[str, Any]) -> str:
@@ -199,32 +347,43 @@ def fingerprint(base: dict[str, Any]) -> str:
 
 
 def _store(folder: Path, result: CaseResult, fingerprint: str) -> None:
-    payload = json.dumps({**asdict(result), "fingerprint": fingerprint}, indent=2, sort_keys=True)
+    # keys in the summary's own order: a resumed case reads back as it was computed
+    payload = json.dumps({**asdict(result), "fingerprint": fingerprint}, indent=2)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".json")
-    with os.fdopen(fd, "w", encoding="utf-8") as handle:
-        handle.write(payload)
-    os.replace(tmp, folder / f"{result.case.name}.json")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(payload)
+        os.replace(tmp, folder / f"{result.case.name}.json")
+    except BaseException:  # a full disk, or Ctrl-C while writing: no temporary file left
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
 def _load(folder: Path, case: Case, fingerprint: str) -> CaseResult | None:
     """The stored result of ``case`` if it finished (:data:`FINISHED`) with the same overrides
-    and fingerprint; failed cases and unreadable or stale files are run again."""
-    path = folder / f"{case.name}.json"
+    and fingerprint; failed cases and unreadable, stale or foreign files (another layout or
+    version) are run again."""
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        data = json.loads((folder / f"{case.name}.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):  # missing, unreadable, not UTF-8, not JSON
+        return None
+    if not isinstance(data, dict) or not isinstance(data.get("case"), dict):
         return None
     try:
-        stored = Case(**data.get("case", {}))
-    except TypeError:  # a case file of another layout: run the case again
+        stored = Case(**data["case"])
+    except TypeError:  # unknown or missing fields
         return None
+    summary, error = data.get("summary", {}), data.get("error", "")
     if (
         data.get("status") not in FINISHED
         or stored != _normalized(case)
         or data.get("fingerprint", "") != fingerprint
+        or not isinstance(summary, dict)
+        or not isinstance(error, str)
     ):
         return None
-    return CaseResult(stored, data["status"], data.get("summary", {}), data.get("error", ""))
+    return CaseResult(case, data["status"], summary, error)
 
 
 def _normalized(case: Case) -> Case:
@@ -260,6 +419,33 @@ def flatten(summary: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
+#: The prefix of a flattened summary's wall-clock facts (:func:`timing_of`).
+TIMING = "timing."
+
+
+def timing_of(summary: dict[str, Any]) -> dict[str, Any]:
+    """The ``timing.*`` entries of a flattened summary: how long the run took, which varies
+    from one run to the next; :func:`physics_of` is the rest."""
+    return {k: v for k, v in summary.items() if k.startswith(TIMING)}
+
+
+def physics_of(summary: dict[str, Any]) -> dict[str, Any]:
+    """A flattened summary without its ``timing.*`` entries: what the inputs determine."""
+    return {k: v for k, v in summary.items() if not k.startswith(TIMING)}
+
+
+def case_rows(results: Sequence[CaseResult]) -> tuple[list[dict], list[dict]]:
+    """The rows of ``cases.csv`` (one per case: name, status, reason and the physics of its
+    summary) and of ``timing.csv`` (the case's name and its ``timing.*``)."""
+    cases, timing = [], []
+    for r in results:
+        physics = physics_of(r.summary)
+        physics.pop("status", None)  # the run's own status; the case's is the column
+        cases.append({"case": r.case.name, "status": r.status, "error": r.error, **physics})
+        timing.append({"case": r.case.name, **timing_of(r.summary)})
+    return cases, timing
+
+
 #: Confidence level of the intervals over seeds.
 CONFIDENCE = 0.95
 
@@ -282,10 +468,11 @@ def confidence_halfwidth(xs: Sequence[float], level: float = CONFIDENCE) -> floa
 
 def aggregate(results: Sequence[CaseResult]) -> list[dict[str, Any]]:
     """One row per swept value and SCF switch: mean, spread (sample std) and 95 % confidence
-    half-width (Student t) over the seeds of every numeric index, and the relative error of
-    the run without SCF against the one with, ``(R_noSCF − R_SCF)/R_SCF × 100`` (physics §15;
-    also against R_noSCF). The error's interval comes from the per-seed errors: runs with and
-    without SCF of one seed share their turbulence, so the pairs are compared seed by seed."""
+    half-width (Student t) over the seeds of every numeric index (the physics: not
+    ``timing.*``), and the relative error of the run without SCF against the one with,
+    ``(R_noSCF − R_SCF)/R_SCF × 100`` (physics §15; also against R_noSCF). The error's
+    interval comes from the per-seed errors: runs with and without SCF of one seed share
+    their turbulence, so the pairs are compared seed by seed."""
     import numpy as np
 
     groups: dict[tuple, dict[int, dict[str, Any]]] = {}
@@ -299,7 +486,7 @@ def aggregate(results: Sequence[CaseResult]) -> list[dict[str, Any]]:
         row: dict[str, Any] = {**dict(values), "scf": scf, "seeds": len(summaries)}
         if "wind.dt_w" in row and "run.speed" in row:
             row["ds"] = row["wind.dt_w"] * row["run.speed"]  # discrete length interval, m
-        for name in summaries[0]:
+        for name in physics_of(summaries[0]):
             xs = [s.get(name) for s in summaries]
             if all(_number(x) for x in xs):
                 row[f"{name}.mean"] = float(np.mean(xs))
@@ -377,15 +564,18 @@ def deviations(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
 
 
 def write_table(rows: Sequence[dict[str, Any]], path: str | Path) -> Path:
-    """Rows of dicts as CSV, the union of their keys as columns (in first-seen order)."""
+    """Rows of dicts as CSV, the union of their keys as columns (in first-seen order), written
+    in one rename: the study folder is a live one, and a failed write leaves the old table."""
     import csv
+
+    from railwind.output import replaced_file
 
     columns: list[str] = []
     for row in rows:
         columns += [k for k in row if k not in columns]
     path = Path(path)
-    with path.open("w", newline="", encoding="utf-8") as handle:
-        writer = csv.DictWriter(handle, fieldnames=columns)
+    with replaced_file(path) as temporary, temporary.open("w", newline="", encoding="utf-8") as h:
+        writer = csv.DictWriter(h, fieldnames=columns)
         writer.writeheader()
         writer.writerows(rows)
     return path
