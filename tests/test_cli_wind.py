@@ -85,8 +85,8 @@ def test_wind_command_rejects_a_bad_case_with_the_argument_named(tmp_path):
         text=True,
         check=False,
     )
-    assert done.returncode != 0
-    assert "V must be finite and > 0, got -3.0" in done.stdout + done.stderr
+    assert done.returncode == 2
+    assert "error: --V must be finite and > 0, got -3.0" in done.stdout + done.stderr
 
 
 def test_wind_command_fails_before_computing_when_out_is_not_writable(tmp_path):

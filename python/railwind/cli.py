@@ -11,22 +11,73 @@ prints or writes what it returns; no physics here.
 from __future__ import annotations
 
 import json
+import os
+import sys
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any, NoReturn
 
 import numpy as np
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
+from typer._click.exceptions import NoArgsIsHelpError  # typer's own click: no public name
+from typer.core import TyperGroup
 
 from railwind.errors import RailwindError
 
+console = Console()
+
+
+class _OneLineErrors(TyperGroup):
+    """The ``railwind`` group: what no command caught reaches the user as one line ``error:
+    ...``, never a usage box or a traceback. A usage error (an unknown option, a value of the
+    wrong type, a missing argument) and a railwind error exit with 2; any other exception with
+    1, and ``RAILWIND_TRACEBACK=1`` shows its traceback instead."""
+
+    def main(self, *args: Any, standalone_mode: bool = True, **kwargs: Any) -> Any:
+        if not standalone_mode:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        try:
+            code = super().main(*args, standalone_mode=False, **kwargs)
+        except NoArgsIsHelpError as error:
+            error.show()  # the help text itself, as ``railwind`` alone asks for it
+            sys.exit(error.exit_code)
+        except typer.TyperException as error:  # typer's click errors: usage and bad values
+            _one_line_error(f"{error.format_message()}{_help_hint(error)}")
+            sys.exit(2)
+        except typer.Abort:
+            typer.echo("Aborted!", err=True)
+            sys.exit(1)
+        except RailwindError as error:
+            _one_line_error(str(error))
+            sys.exit(2)
+        except Exception as error:
+            if os.environ.get("RAILWIND_TRACEBACK"):
+                raise
+            _one_line_error(
+                f"unexpected {type(error).__name__}: {error} (RAILWIND_TRACEBACK=1 shows where)"
+            )
+            sys.exit(1)
+        sys.exit(code if isinstance(code, int) else 0)
+
+
+def _one_line_error(message: str) -> None:
+    """Prints ``error: message`` on one line (no wrapping, no markup read in the message)."""
+    console.print(f"[red]error:[/red] {escape(' '.join(message.split()))}", soft_wrap=True)
+
+
+def _help_hint(error: typer.TyperException) -> str:
+    ctx = getattr(error, "ctx", None)
+    return f" (see {ctx.command_path} --help)" if ctx is not None else ""
+
+
 app = typer.Typer(
+    cls=_OneLineErrors,
     add_completion=False,
     no_args_is_help=True,
     help="Rail vehicles on bridges in turbulent crosswind.",
 )
-console = Console()
 
 
 @app.callback()
@@ -34,18 +85,40 @@ def _root() -> None:
     """railwind: wind fields, wheel-rail contact and vehicle-bridge dynamics."""
 
 
+#: The ``--force`` option of the commands that write one result folder.
+Force = Annotated[
+    bool, typer.Option("--force", help="replace an output folder that holds an earlier result")
+]
+
+
+def _error_exit(message: str) -> NoReturn:
+    """Prints ``error: message`` on one line and exits with 2."""
+    console.print(f"[red]error:[/red] {escape(message)}", soft_wrap=True)
+    raise typer.Exit(2)
+
+
 def _writable(out: Path) -> Path:
-    """Creates ``out`` and checks it can be written, before any computation."""
+    """Creates the folder ``out`` and checks it can be written, before any computation (for a
+    folder that grows, like a study's; a result folder is checked by :func:`_free_output`)."""
     try:
         out.mkdir(parents=True, exist_ok=True)
         probe = out / ".railwind-write-test"
         probe.write_text("")
         probe.unlink()
     except OSError as error:
-        raise typer.BadParameter(
-            f"cannot write to {out}: {error.strerror}", param_hint="--out"
-        ) from None
+        _error_exit(f"--out: cannot write to {out}: {error.strerror}")
     return out
+
+
+def _free_output(out: Path, force: bool) -> Path:
+    """Checks, before any computation, that the result folder ``out`` can be written and, unless
+    ``force``, holds no earlier result (:func:`railwind.output.prepare`)."""
+    from railwind.output import prepare
+
+    try:
+        return prepare(out, overwrite=force, force="--force", elsewhere="another --out")
+    except RailwindError as error:
+        _error_exit(f"--out: {error}")
 
 
 @app.command()
@@ -66,40 +139,52 @@ def wind(
         ),
     ] = "cospectrum",
     out: Annotated[Path, typer.Option(help="output folder")] = Path("railwind-out/wind"),
+    force: Force = False,
 ) -> None:
     """Wind analysis of one case: running-vehicle spectra, coherence, SCFs and force spectra.
 
     Prints a table, writes ``wind.csv``, ``summary.json`` and the figures ``scf.png`` (like the
-    paper's Fig. 6), ``spectra.png`` and ``coherence.png``.
+    paper's Fig. 6), ``spectra.png`` and ``coherence.png`` as the folder ``--out``, in one move;
+    a folder holding an earlier result is replaced only with ``--force``.
     """
+    from functools import partial
+
     from railwind import plotting
-    from railwind.wind.coherence import check_form
+    from railwind.output import staged_folder, write_all
     from railwind.wind.report import TABLE_FREQUENCIES, WindCase, analyse
-    from railwind.wind.scf import SCF_FORMS
 
     try:
-        check_form(form, SCF_FORMS)
+        WindCase(U=U, V=V, z=z, L=L, terrain=terrain, C=C, form=form)
     except RailwindError as error:
-        console.print(f"[red]error:[/red] --form: {error}", soft_wrap=True)
-        raise typer.Exit(2) from None
-    out = _writable(out)
+        _error_exit(f"--{error}")  # WindCase's message begins with the field, the option's name
+    out = _free_output(out, force)
     try:
         case = WindCase(U=U, V=V, z=z, L=L, terrain=terrain, C=C, form=form)
         report = analyse(case)
         table = analyse(case, np.array(TABLE_FREQUENCIES))
     except RailwindError as error:
-        console.print(f"[red]error:[/red] {error}")
-        raise typer.Exit(2) from None
+        _error_exit(str(error))
     _print_wind_table(table)
-    report.write_csv(out / "wind.csv")
-    summary = {"case": case.__dict__, **report.scalars}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    for name, draw in (
-        ("scf", plotting.scf_figure),
-        ("spectra", plotting.spectra_figure),
-        ("coherence", plotting.coherence_figure),
-    ):
-        draw(report, out / f"{name}.png")
+    summary = json.dumps({"case": case.__dict__, **report.scalars}, indent=2)
+    try:
+        with staged_folder(out, overwrite=force) as folder:
+            write_all(
+                [
+                    ("wind.csv", partial(report.write_csv, folder / "wind.csv")),
+                    ("summary.json", partial((folder / "summary.json").write_text, summary)),
+                    ("scf.png", partial(plotting.scf_figure, report, folder / "scf.png")),
+                    (
+                        "spectra.png",
+                        partial(plotting.spectra_figure, report, folder / "spectra.png"),
+                    ),
+                    (
+                        "coherence.png",
+                        partial(plotting.coherence_figure, report, folder / "coherence.png"),
+                    ),
+                ]
+            )
+    except RailwindError as error:
+        _error_exit(str(error))
     console.print(f"wrote wind.csv, summary.json, scf.png, spectra.png, coherence.png to {out}")
 
 
@@ -146,24 +231,30 @@ def run(
         list[str] | None,
         typer.Option("--set", help="override a scenario value, e.g. --set wind.U=30"),
     ] = None,
+    force: Force = False,
 ) -> None:
     """One crossing of the car over the bridge in turbulent crosswind.
 
-    Prints the summary and writes summary.json, timeseries.h5, scenario.toml and figures.
+    Prints the summary and writes summary.json, timeseries.h5, scenario.toml and figures as the
+    folder --out, in one move; a folder holding an earlier result is refused before the run
+    starts, and replaced whole with --force. If the files cannot be put in place, the message
+    says where the new result is kept.
     """
     from railwind.scenario import Scenario, parse_assignment
     from railwind.simulation import simulate
 
-    out = _writable(out)
+    out = _free_output(out, force)
     try:
         scenario = Scenario.default() if path is None else Scenario.from_toml(path)
         scenario = scenario.with_values(dict(parse_assignment(a) for a in set_ or []))
         with console.status("simulating…") as status:
             result = simulate(scenario, seed=seed, progress=lambda m: status.update(m))
     except RailwindError as error:
-        console.print(f"[red]error:[/red] {error}")
-        raise typer.Exit(2) from None
-    result.save(out)
+        _error_exit(str(error))
+    try:
+        result.save(out, overwrite=force)
+    except RailwindError as error:
+        _error_exit(f"the run {result.status}, but {error}")
     _print_summary(result.summary)
     console.print(f"wrote summary.json, timeseries.h5, scenario.toml and figures to {out}")
     if result.status != "completed":
@@ -193,24 +284,31 @@ def study(
     config_path: Annotated[
         Path | None, typer.Option("--config", help="base scenario (TOML); default: base case")
     ] = None,
-    seeds: Annotated[int, typer.Option(help="seeds per case (mean and spread)")] = 1,
-    workers: Annotated[int, typer.Option(help="local worker processes")] = 1,
+    seeds: Annotated[int, typer.Option(help="seeds per case (mean and spread), >= 1")] = 1,
+    workers: Annotated[int, typer.Option(help="local worker processes, >= 1")] = 1,
     scheduler: Annotated[
         str | None, typer.Option(help="Dask scheduler address, e.g. tcp://host:8786")
     ] = None,
     out: Annotated[Path | None, typer.Option(help="output folder")] = None,
     set_: Annotated[
-        list[str] | None, typer.Option("--set", help="override a base-scenario value")
+        list[str] | None,
+        typer.Option("--set", help="override a base-scenario value (not one the cases set)"),
     ] = None,
 ) -> None:
     """The paper's case matrices (physics §16), each case with and without SCFs.
 
     Writes cases/<case>.json as each case finishes (a rerun resumes), cases.csv (one row per
-    run), summary.csv (mean, spread and 95 % Student-t interval over seeds, relative errors
-    without vs with SCF), for the discretization study deviations.csv (each Δt_w against the
-    finest), and the figures like the paper's Figs 7-8 or 10-13 as PNG. Runs that derailed,
-    diverged or failed stay in cases.csv with their status and reason, are left out of the
-    tables, are listed at the end, and make the command exit with 1.
+    run: status, reason and indices), timing.csv (each run's wall-clock times and counts,
+    kept out of the other tables so that they do not depend on the machine or on
+    interruptions), summary.csv (mean, spread and 95 % Student-t interval over seeds, relative
+    errors without vs with SCF), for the discretization study deviations.csv (each Δt_w
+    against the finest), and the figures like the paper's Figs 7-8 or 10-13 as PNG. Runs that
+    derailed, diverged or failed stay in cases.csv with their status and reason, are left out
+    of the tables, are listed at the end, and make the command exit with 1.
+
+    Ctrl-C starts no new run, waits for the running ones and stores them, then exits with 130;
+    the same command resumes. A second Ctrl-C abandons the running ones. The worker processes
+    end with the command, even when it is killed.
     """
     from functools import partial
 
@@ -219,20 +317,40 @@ def study(
     from railwind.plotting import study_figures
     from railwind.scenario import Scenario, parse_assignment
     from railwind.study import (
+        StudyInterrupted,
         aggregate,
+        case_keys,
         case_matrix,
+        case_rows,
         deviations,
         fingerprint,
         run_cases,
+        scheduler_address,
         simulate_case,
         write_table,
     )
 
+    try:
+        owned = case_keys(name)
+        overrides = dict(parse_assignment(a) for a in set_ or [])
+    except RailwindError as error:
+        _error_exit(str(error))
+    for option, value in (("--workers", workers), ("--seeds", seeds)):
+        if value < 1:
+            _error_exit(f"{option} must be an integer >= 1, got {value}")
+    if scheduler is not None:
+        try:
+            scheduler_address(scheduler)
+        except RailwindError as error:
+            _error_exit(f"--scheduler: {error}")
+    clash = sorted(owned & overrides.keys())
+    if clash:
+        keys = ", ".join(clash)
+        _error_exit(f"--set {keys}: every case of the {name} study sets {keys}; remove the --set")
     out = _writable(out or Path("railwind-out") / name)
     try:
         base = Scenario.default() if config_path is None else Scenario.from_toml(config_path)
-        base = base.with_values(dict(parse_assignment(a) for a in set_ or []))
-        base = base.with_values({"output.figures": False})
+        base = base.with_values(overrides | {"output.figures": False})
         cases = case_matrix(name, seeds=seeds)
         base_dict = base.model_dump(mode="json")
         evaluate = partial(simulate_case, base_dict)
@@ -248,12 +366,20 @@ def study(
                 fingerprint=fingerprint(base_dict),
             )
     except RailwindError as error:
-        console.print(f"[red]error:[/red] {error}")
-        raise typer.Exit(2) from None
-    rows = [
-        {"case": r.case.name, "status": r.status, "error": r.error, **r.summary} for r in results
-    ]
+        _error_exit(str(error))
+    except StudyInterrupted as stop:
+        how = "aborted (the running runs were lost)" if stop.aborted else "interrupted"
+        console.print(
+            escape(
+                f"{how}: {stop.stored} of {stop.total} runs stored in {out / 'cases'}, "
+                f"{stop.total - stop.stored} left; run the same command again to resume"
+            ),
+            soft_wrap=True,
+        )
+        raise typer.Exit(130) from None
+    rows, timing = case_rows(results)
     write_table(rows, out / "cases.csv")
+    write_table(timing, out / "timing.csv")
     summary = aggregate(results)
     write_table(summary, out / "summary.csv")
     table_deviations = deviations(summary) if name == "discretization" else None
@@ -278,15 +404,20 @@ def config(
     path: Annotated[
         Path | None, typer.Argument(help="a scenario file to check and print in full")
     ] = None,
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", help="override a scenario value, e.g. --set wind.U=30"),
+    ] = None,
 ) -> None:
-    """Prints the default scenario (or PATH completed with its defaults) as TOML."""
-    from railwind.scenario import Scenario
+    """Prints the default scenario (or PATH completed with its defaults, and the --set values)
+    as TOML, once the scenario's checks have passed."""
+    from railwind.scenario import Scenario, parse_assignments
 
     try:
         scenario = Scenario.default() if path is None else Scenario.from_toml(path)
+        scenario = scenario.with_values(parse_assignments(set_))
     except RailwindError as error:
-        console.print(f"[red]error:[/red] {error}")
-        raise typer.Exit(2) from None
+        _error_exit(str(error))
     typer.echo(scenario.to_toml(), nl=False)
 
 
@@ -300,19 +431,22 @@ def contact(
     r0: Annotated[float, typer.Option(help="nominal rolling radius, m")] = 0.46,
     rolled: Annotated[bool, typer.Option(help="roll the wheelset until both wheels touch")] = True,
     out: Annotated[Path, typer.Option(help="output folder")] = Path("railwind-out/contact"),
+    force: Force = False,
 ) -> None:
     """Contact geometry of a wheel/rail pair: contact points, Δr, contact angle, conicity.
 
-    Writes ``geometry.csv``, ``summary.json`` and ``geometry.png``.
+    Writes ``geometry.csv``, ``summary.json`` and ``geometry.png`` as the folder ``--out``, in
+    one move; a folder holding an earlier result is replaced only with ``--force``.
     """
     from railwind.contact.report import run
 
-    out = _writable(out)
+    out = _free_output(out, force)
     try:
         summary = run(
             wheel,
             rail,
             out,
+            overwrite=force,
             rolled=rolled,
             gauge=gauge,
             inclination=inclination,
@@ -320,8 +454,7 @@ def contact(
             r0=r0,
         )
     except RailwindError as error:
-        console.print(f"[red]error:[/red] {error}")
-        raise typer.Exit(2) from None
+        _error_exit(str(error))
     for amplitude, value in summary["equivalent_conicity"].items():
         console.print(f"tan γe({amplitude}) = {value:.4f}")
     console.print(f"wrote geometry.csv, summary.json, geometry.png to {out}")
