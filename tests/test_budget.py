@@ -10,6 +10,7 @@ import pytest
 import railwind
 from railwind import budget, simulation
 from railwind.errors import ConfigError
+from railwind.track import irregularities
 
 SMALL = {
     "bridge.spans": 1,
@@ -42,10 +43,32 @@ def test_the_default_memory_limit_is_half_the_machine(monkeypatch):
 
 
 @pytest.mark.parametrize("text", ["1.5", "0", "-3", "many", "inf"])
-def test_a_step_limit_that_is_not_a_count_is_refused(monkeypatch, text):
-    monkeypatch.setenv(budget.STEPS_ENV, text)
-    with pytest.raises(ConfigError, match="RAILWIND_MAX_STEPS"):
-        budget.step_limit()
+@pytest.mark.parametrize(
+    "env, limit",
+    [("RAILWIND_MAX_STEPS", budget.step_limit), ("RAILWIND_MAX_WORK", budget.work_limit)],
+)
+def test_a_count_limit_that_is_not_a_count_is_refused(monkeypatch, text, env, limit):
+    monkeypatch.setenv(env, text)
+    with pytest.raises(ConfigError, match=env):
+        limit()
+
+
+def test_a_fine_irregularity_grid_is_refused_for_its_sum_of_cosines_naming_the_band():
+    # λ_min = 1 cm over 600 m: 9.6e5 samples × 1.2e5 lines × 4 components = 4.6e11 terms
+    with pytest.raises(ConfigError, match=r"sum of cosines would take 4\.61e\+11 .*0\.01 m"):
+        irregularities(-100.0, 500.0, seed=0, lambda_min=0.01)
+
+
+def test_an_irregularity_grid_too_large_is_refused_naming_its_spacing():
+    # 6e11 samples × 14 rows × 8 bytes = 6.26e4 GiB
+    with pytest.raises(ConfigError, match=r"grid would need 6\.26e\+04 GiB .*dx = 1e-09 m"):
+        irregularities(-100.0, 500.0, seed=0, dx=1e-9)
+
+
+def test_the_work_limit_can_be_lowered(monkeypatch):
+    monkeypatch.setenv(budget.WORK_ENV, "1e6")  # the default track takes 4.5e7
+    with pytest.raises(ConfigError, match=r"4\.5\de\+07 terms"):
+        irregularities(-100.0, 500.0, seed=0)
 
 
 def test_a_crawling_train_is_refused_before_it_starts_naming_the_speed():
@@ -95,5 +118,23 @@ def test_an_impossible_irregularity_grid_is_an_error_not_an_abort(tmp_path):
         timeout=120,
     )
     assert done.returncode == 2, done.stdout + done.stderr
-    assert "track irregularity grid" in done.stdout
+    assert done.stdout.startswith("error: track.wavelength_min = 1e-09 m: the track irregularity")
+    assert "grid would need" in done.stdout and "RAILWIND_MEMORY_LIMIT" in done.stdout
     assert "Traceback" not in done.stdout + done.stderr
+
+
+def test_a_study_case_above_the_memory_limit_fails_alone_and_the_others_complete(tmp_path):
+    from functools import partial
+
+    from railwind.study import Case, run_cases, simulate_case
+
+    base = railwind.Scenario.default().with_values(SMALL).model_dump(mode="json")
+    cases = [
+        Case("fine", {}, scf=False),
+        Case("absurd", {"track.wavelength_min": 1e-9}, scf=False),
+        Case("fine-again", {"run.speed": 70.0}, scf=False),
+    ]
+    results = run_cases(cases, partial(simulate_case, base), tmp_path, workers=2)
+    status = {r.case.name: r.status for r in results}
+    assert status == {"fine": "ok", "absurd": "failed", "fine-again": "ok"}
+    assert "ConfigError" in results[1].error and "track.wavelength_min = 1e-09" in results[1].error

@@ -221,7 +221,7 @@ def test_a_pitch_moment_from_the_loads_shifts_weight_between_the_bogies(monkeypa
     moment = 2.0e5  # N·m about +y (track axes): nose down
     dt_w = railwind.Scenario.default().wind.dt_w
 
-    def constant_pitch(s, flat, duration):
+    def constant_pitch(s, flat, duration, facts=None):
         zero = np.zeros(round(duration / dt_w) + 1)
         return [zero, zero, zero, np.full_like(zero, moment), zero]
 
@@ -250,7 +250,7 @@ def test_a_pitch_moment_from_the_loads_shifts_weight_between_the_bogies(monkeypa
 
 
 def test_a_wrong_number_of_car_load_arrays_is_rejected(monkeypatch):
-    def four(s, flat, duration):
+    def four(s, flat, duration, facts=None):
         return [np.zeros(round(duration / s.wind.dt_w) + 1)] * 4
 
     monkeypatch.setattr(simulation, "car_body_loads", four)
@@ -265,8 +265,14 @@ def test_a_wrong_number_of_car_load_arrays_is_rejected(monkeypatch):
 def test_a_train_gets_one_row_of_loads_per_car():
     flat = VehicleParams.crh3().flat()
     s = railwind.Scenario.default().with_values({"vehicle.cars": 3})
-    side, lift, roll = car_body_loads(s, flat, 60.0)
+    facts = {}
+    side, lift, roll = car_body_loads(s, flat, 60.0, facts)
     steps = round(60.0 / s.wind.dt_w)
+    # the synthesis report reaches the summary: the cars' matrices needed no clipping
+    for comp in ("u", "w"):
+        report = facts["wind_synthesis"][comp]
+        assert report["frequencies_factored"] > 64 and report["eigen_fallbacks"] == 0
+        assert report["max_clipped"] == 0.0
     for loads in (side, lift, roll):
         assert loads.shape == (3, steps) and loads.flags.c_contiguous
     train = w.train_wind_loads(
@@ -287,6 +293,13 @@ def test_a_train_gets_one_row_of_loads_per_car():
     # one car keeps the single-car arrays, 1-D
     one = car_body_loads(railwind.Scenario.default(), flat, 60.0)
     assert one[0].shape == (steps,)
+
+
+def test_a_synthesis_that_clips_its_coherence_warns_and_says_how_much():
+    report = {"frequencies_factored": 160, "eigen_fallbacks": 12, "max_clipped": 0.04}
+    with pytest.warns(railwind.errors.RailwindWarning, match=r"u synthesis clipped up to 4\.0%"):
+        facts = simulation.synthesis_facts({"u": report, "w": {**report, "max_clipped": 0.0}})
+    assert facts["wind_synthesis"]["u"] == report
 
 
 def test_cars_closer_than_the_car_body_are_rejected_before_the_run():
@@ -437,3 +450,7 @@ def test_a_derailed_run_keeps_its_files_and_says_which_window_its_indices_cover(
         loads = [h5[f"P_w{w}_{side}"][()] for w in range(4) for side in ("left", "right")]
     assert min(p.min() for p in loads) == 0.0
     assert summary["vehicle"]["wheel_load_reduction_max"] == 1.0
+    # the record is shorter than the Sperling sum's lowest period: null, with the reason
+    assert summary["vehicle"]["sperling_lateral"] is None
+    assert "shorter than 2 s" in summary["unavailable"]["vehicle.sperling_lateral"]
+    assert "vehicle.carbody_lateral_acc_rms" not in summary["unavailable"]

@@ -8,6 +8,8 @@ study (which inherit it) and can be raised for one command:
   recorded channels) may take, as a number of bytes or with a unit (``8GiB``, ``500MB``);
   default :data:`MEMORY_SHARE` of the machine's physical memory.
 - ``RAILWIND_MAX_STEPS``: integration steps of one run; default :data:`DEFAULT_MAX_STEPS`.
+- ``RAILWIND_MAX_WORK``: terms of one direct sum (the sum of cosines of an irregularity grid:
+  lines × samples × components); default :data:`DEFAULT_MAX_WORK`.
 
 A refusal is a :class:`~railwind.errors.ConfigError` that names the buffer, the inputs that set
 its size, what it would need and how to raise the limit. The Rust core's fallible allocations
@@ -29,8 +31,13 @@ MEMORY_SHARE = 0.5
 #: 7e4–1.5e5 steps.
 DEFAULT_MAX_STEPS = 20_000_000
 
+#: Terms of one direct sum unless ``RAILWIND_MAX_WORK`` is set: about two minutes at 1 ns per
+#: term; the default track (1–80 m over 600 m) takes 4.5e7.
+DEFAULT_MAX_WORK = 1e11
+
 MEMORY_ENV = "RAILWIND_MEMORY_LIMIT"
 STEPS_ENV = "RAILWIND_MAX_STEPS"
+WORK_ENV = "RAILWIND_MAX_WORK"
 
 _UNITS = {"": 1, "b": 1, "kb": 1e3, "mb": 1e6, "gb": 1e9, "tb": 1e12}
 _UNITS |= {"kib": 2**10, "mib": 2**20, "gib": 2**30, "tib": 2**40}
@@ -64,15 +71,24 @@ def memory_limit() -> int:
 
 def step_limit() -> int:
     """Integration steps one run may take."""
-    text = os.environ.get(STEPS_ENV)
+    return _count(STEPS_ENV, DEFAULT_MAX_STEPS)
+
+
+def work_limit() -> int:
+    """Terms one direct sum may take."""
+    return _count(WORK_ENV, DEFAULT_MAX_WORK)
+
+
+def _count(env: str, default: float) -> int:
+    text = os.environ.get(env)
     if not text:
-        return DEFAULT_MAX_STEPS
+        return int(default)
     try:
         value = float(text)
     except ValueError:
         value = float("nan")
     if not (1 <= value < float("inf")) or value != int(value):
-        raise ConfigError(f"{STEPS_ENV} = {text!r} is not a whole number of steps ≥ 1")
+        raise ConfigError(f"{env} = {text!r} is not a whole number ≥ 1")
     return int(value)
 
 
@@ -102,4 +118,15 @@ def check_steps(steps: float, inputs: str) -> None:
         raise ConfigError(
             f"the run would take {steps:.3g} integration steps ({inputs}), above the step "
             f"limit of {limit:.3g}; change those inputs, or raise the limit with {STEPS_ENV}"
+        )
+
+
+def check_work(what: str, terms: float, inputs: str) -> None:
+    """Refuses a direct sum ``what`` of more than :func:`work_limit` terms; ``inputs`` names
+    the values that set the count."""
+    limit = work_limit()
+    if terms > limit:
+        raise ConfigError(
+            f"the {what} would take {terms:.3g} terms ({inputs}), above the work limit of "
+            f"{limit:.3g}; change those inputs, or raise the limit with {WORK_ENV}"
         )

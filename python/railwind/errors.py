@@ -19,3 +19,13 @@ class SolverError(RailwindError, RuntimeError):
     iterations: int | None = None
     #: Last residual norm (inf if it was not finite).
     residual: float | None = None
+
+
+class OutputError(RailwindError, OSError):
+    """An output folder or file that could not be written or moved into place, or that was
+    refused (it holds another run's files); says where a new result is kept, if anywhere."""
+
+
+class RailwindWarning(UserWarning):
+    """A result that was computed but deserves a look (a synthesis that had to clip a
+    coherence matrix that is not positive definite)."""

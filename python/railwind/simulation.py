@@ -22,6 +22,11 @@ taken over its own window on the bridge. Summary layout:
 * ``timing``: ``wall_s`` of the native call and its ``real_time_factor``; the split into
   ``wind_s`` (load synthesis, SCF integrals), ``build_s`` (bridge modes, contact tables),
   ``static_s``, ``integration_s`` and ``summary_s`` (indices), all s; step and Newton counts.
+* ``window``: the window (s) over which the leading car's indices were taken, beside its
+  window on the bridge, and its ``basis`` (on the bridge, cut where the run stopped, or the
+  whole record of a run that stopped before the bridge).
+* ``unavailable``: for each index that is null (it could not be computed over the window, e.g.
+  a Sperling index over less than 2 s), its dotted name and the reason.
 
 >>> import railwind
 >>> s = railwind.Scenario.default().with_values({"bridge.spans": 1, "run.speed": 80.0})
@@ -34,6 +39,7 @@ from __future__ import annotations
 import json
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -45,7 +51,8 @@ from railwind import _railcore, budget, indices
 from railwind._checks import native
 from railwind.bridge import Bridge
 from railwind.contact import Profile
-from railwind.errors import ConfigError
+from railwind.errors import ConfigError, RailwindWarning
+from railwind.output import staged_folder, write_all
 from railwind.scenario import Scenario
 from railwind.track import irregularities, read_csv
 from railwind.vehicle import VehicleParams
@@ -77,26 +84,48 @@ class Result:
     def status(self) -> str:
         return self.summary["status"]
 
-    def save(self, out: str | Path, *, figures: bool | None = None) -> Path:
+    def save(
+        self, out: str | Path, *, figures: bool | None = None, overwrite: bool = False
+    ) -> Path:
         """Writes ``summary.json``, ``timeseries.h5`` (every channel with its unit),
-        ``scenario.toml`` and, unless disabled, the figures, into ``out``."""
+        ``scenario.toml`` and, unless disabled, the figures, as the folder ``out``.
+
+        The files are written to a temporary folder beside ``out`` and moved into place
+        (:mod:`railwind.output`). A folder ``out`` that holds files is refused unless
+        ``overwrite``, and then replaced whole, so that nothing of an earlier run is left beside
+        the new one. Raises :class:`~railwind.errors.OutputError` if the folder is refused or a
+        write or the move fails; ``out`` is then left as it was, and the message names the
+        temporary folder in which the new result is kept."""
+        with staged_folder(out, overwrite=overwrite) as folder:
+            self.write_files(folder, figures=figures)
+        return Path(out)
+
+    def write_files(self, folder: Path, *, figures: bool | None = None) -> None:
+        """Writes the files of :meth:`save` into the existing ``folder``, in place; each one is
+        attempted even if another failed, then :class:`~railwind.errors.OutputError` names the
+        failed ones."""
         import h5py
 
-        out = Path(out)
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "summary.json").write_text(json.dumps(self.summary, indent=2, sort_keys=True))
-        (out / "scenario.toml").write_text(self.scenario.to_toml())
-        with h5py.File(out / "timeseries.h5", "w") as h5:
-            h5.attrs["status"] = self.status
-            h5.attrs["window_start"], h5.attrs["window_end"] = self.window
-            _write_series(h5, self.channels, self.units)
-            if self.loads:
-                _write_series(h5.create_group("car_loads"), self.loads, LOAD_UNITS)
+        def write_h5() -> None:
+            with h5py.File(folder / "timeseries.h5", "w") as h5:
+                h5.attrs["status"] = self.status
+                h5.attrs["window_start"], h5.attrs["window_end"] = self.window
+                _write_series(h5, self.channels, self.units)
+                if self.loads:
+                    _write_series(h5.create_group("car_loads"), self.loads, LOAD_UNITS)
+
+        summary = json.dumps(self.summary, indent=2, sort_keys=True)
+        scenario = self.scenario.to_toml()
+        steps = [
+            ("summary.json", lambda: (folder / "summary.json").write_text(summary)),
+            ("scenario.toml", lambda: (folder / "scenario.toml").write_text(scenario)),
+            ("timeseries.h5", write_h5),
+        ]
         if self.scenario.output.figures if figures is None else figures:
             from railwind.plotting import run_figures
 
-            run_figures(self, out)
-        return out
+            steps.append(("figures", lambda: run_figures(self, folder)))
+        write_all(steps)
 
 
 def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> Result:
@@ -180,8 +209,7 @@ def simulate(scenario: Scenario, *, seed: int | None = None, progress=None) -> R
     window = ((-x_start - offset) / speed, (length - x_start + offset) / speed)
     clock = time.perf_counter()
     summary = summarize(raw, window, s, wall=wall, simulated=duration)
-    if wind_facts:
-        summary["wind_field"] = wind_facts
+    summary |= wind_facts  # the line field's sampling, or a train's synthesis report
     summary["timing"] |= {
         "wind_s": wind_s,
         "build_s": raw["build_s"],
@@ -287,7 +315,7 @@ def summarize(
         bridge[f"midspan_{axis}_acc_rms"], bridge[f"midspan_{axis}_acc_max"] = st["rms"], st["max"]
         bridge[f"midspan_{axis}_disp_max"] = _stats(ch[f"midspan_{axis}_disp"], on)["max"]
     train = {} if len(cars) == 1 else {"train": _train_summary(cars, s, train_window)}
-    return _finite_or_none(
+    summary = _finite_or_none(
         {
             "status": raw["status"],
             "detail": raw["detail"],
@@ -306,6 +334,7 @@ def summarize(
             "seed": s.run.seed,
         }
     )
+    return summary | {"unavailable": _unavailable(summary)}
 
 
 def _prefix(car: int) -> str:
@@ -416,6 +445,30 @@ def _train_summary(
     }
 
 
+def _unavailable(summary: dict[str, Any]) -> dict[str, str]:
+    """Why each null index of ``summary`` could not be computed, by dotted name."""
+    window = summary["window"]
+    duration = window["end_s"] - window["start_s"]
+    reasons = {}
+    for name, value in _leaves(summary):
+        if value is None and name.rsplit(".", 1)[-1].startswith("sperling_"):
+            reasons[name] = (
+                f"the window of {duration:.3g} s ({window['basis']}) is shorter than 2 s, "
+                "the period of the Sperling sum's lowest line (0.5 Hz)"
+            )
+        elif value is None:
+            reasons[name] = f"not finite over the window of {duration:.3g} s"
+    return reasons
+
+
+def _leaves(node: dict[str, Any], prefix: str = ""):
+    for key, value in node.items():
+        if isinstance(value, dict):
+            yield from _leaves(value, f"{prefix}{key}.")
+        else:
+            yield f"{prefix}{key}", value
+
+
 def _finite_or_none(node):
     """JSON has no NaN: a value that could not be computed (a record too short) is null."""
     if isinstance(node, dict):
@@ -439,25 +492,31 @@ def _irregularity(s: Scenario, x0: float, x1: float):
     if kind == "none":
         return None
     if kind in ("german_low", "german_high"):
-        return irregularities(
-            x0,
-            x1,
-            seed=s.run.seed,
-            level=kind.removeprefix("german_"),
-            lambda_min=s.track.wavelength_min,
-            lambda_max=s.track.wavelength_max,
-        )
+        try:
+            return irregularities(
+                x0,
+                x1,
+                seed=s.run.seed,
+                level=kind.removeprefix("german_"),
+                lambda_min=s.track.wavelength_min,
+                lambda_max=s.track.wavelength_max,
+            )
+        except ConfigError as error:
+            raise ConfigError(
+                f"track.wavelength_min = {s.track.wavelength_min:g} m: {error}"
+            ) from None
     return read_csv(kind)
 
 
 def car_body_loads(
-    s: Scenario, flat: dict[str, float], duration: float
+    s: Scenario, flat: dict[str, float], duration: float, facts: dict[str, Any] | None = None
 ) -> list[NDArray[np.float64]]:
     """The wind loads of ``car_load_model = "scf"`` on the car body about its CG in track axes
     (x forward, y left = leeward, z up), one sample every ``wind.dt_w`` (s) over ``duration``
     (s): ``[side (N), lift (N), roll (N·m)]``. One car: each array has shape ``(samples,)``; a
     train (``vehicle.cars ≥ 2``): ``(cars, samples)``, car 0 leading, from
-    :func:`railwind.wind.train_loads.train_wind_loads`."""
+    :func:`railwind.wind.train_loads.train_wind_loads`, whose synthesis report ``facts``
+    receives (see :func:`synthesis_facts`)."""
     w = s.wind
     common = dict(
         U=w.U,
@@ -479,9 +538,36 @@ def car_body_loads(
     # Track axes: wind along +y, so overturning to leeward is −M_x.
     if s.vehicle.cars > 1:
         train = train_wind_loads(**common, cars=s.vehicle.cars, spacing=s.vehicle.car_spacing)
+        if facts is not None:
+            facts |= synthesis_facts(train["report"])
         return [np.ascontiguousarray(x) for x in (train["side"], train["lift"], -train["roll"])]
     car = car_wind_loads(**common)
     return [car["side"], car["lift"], -car["roll"]]
+
+
+#: Share of a coherence matrix's eigenvalue mass that the synthesis may clip (a matrix that is
+#: not positive definite) before the run warns; the paper's trains clip none.
+CLIPPED_WARNING = 0.01
+
+
+def synthesis_facts(report: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """The ``wind_synthesis`` facts of a train's synthesis report (per component: the
+    frequencies factored, the eigen fallbacks, the largest clipped share), with a
+    :class:`~railwind.errors.RailwindWarning` when a share exceeds :data:`CLIPPED_WARNING`."""
+    facts = {
+        comp: {k: r[k] for k in ("frequencies_factored", "eigen_fallbacks", "max_clipped")}
+        for comp, r in report.items()
+    }
+    for comp, r in facts.items():
+        if r["max_clipped"] > CLIPPED_WARNING:
+            warnings.warn(
+                f"the train's {comp} synthesis clipped up to {r['max_clipped']:.1%} of a coherence "
+                f"matrix's eigenvalues at {r['eigen_fallbacks']} of {r['frequencies_factored']} "
+                "frequencies (not positive definite): the cars' cross-correlation is approximate",
+                RailwindWarning,
+                stacklevel=3,
+            )
+    return {"wind_synthesis": facts}
 
 
 def load_period(duration: float) -> float:
@@ -541,13 +627,13 @@ def _wind(
         rows = [np.array([sign * car[name] for car in cars]) for name, sign in signs.items()]
         out["car_loads"] = [np.ascontiguousarray(r[0] if len(cars) == 1 else r) for r in rows]
         deck = deck_loads(samples.deck_u, samples.deck_w, U=w.U) if deck_x is not None else None
-        facts |= {
+        facts["wind_field"] = {
             "spacing_m": samples.sampling.spacing,
             "points": int(samples.sampling.offsets.size),
             "nodes": samples.nodes,
         }
     else:
-        out["car_loads"] = car_body_loads(s, flat, period)
+        out["car_loads"] = car_body_loads(s, flat, period, facts)
         deck = None
         if deck_x is not None:
             deck = deck_wind_loads(

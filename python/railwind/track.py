@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railwind import _railcore
+from railwind import _railcore, budget
 from railwind._checks import choice, finite_array, like_scenario, native, number, positive
 from railwind.errors import ConfigError
 
@@ -102,6 +102,8 @@ def irregularities(
             f"dx = {dx!r} m must be at most lambda_min / 2 = {band[0] / 2!r} m: a coarser "
             "spacing aliases the shortest wavelengths"
         )
+    period = None if period is None else positive("period", period)
+    _check_cost(x1 - x0, band, band[0] / 16 if dx is None else float(dx), period)
     x = native(
         _railcore.track_irregularities,
         x0,
@@ -111,9 +113,24 @@ def irregularities(
         lambda_min=band[0],
         lambda_max=band[1],
         dx=None if dx is None else float(dx),
-        period=0.0 if period is None else positive("period", period),
+        period=0.0 if period is None else period,
     )
     return Irregularity(*x)
+
+
+def _check_cost(length: float, band: tuple[float, float], dx: float, period: float | None) -> None:
+    """Refuses a grid above the memory limit, or a sum of cosines above the work limit
+    (:mod:`railwind.budget`), before the core starts it: nine rows of samples in the core,
+    five returned; a term per line, sample and component."""
+    samples = length / dx + 1
+    repeat = 2.0 * length if period is None else float(period)
+    lines = repeat * (1.0 / band[0] - 1.0 / band[1])
+    inputs = (
+        f"lambda_min = {band[0]:g} m, dx = {dx:g} m over {length:g} m, "
+        f"period = {repeat:g} m: {samples:.3g} samples × {lines:.3g} lines"
+    )
+    budget.check_memory("track irregularity grid", 14 * 8 * samples, inputs)
+    budget.check_work("track irregularity sum of cosines", 4 * lines * samples, inputs)
 
 
 def _band(lambda_min: float, lambda_max: float) -> tuple[float, float]:

@@ -162,8 +162,9 @@ def train_wind_loads(
 ) -> dict:
     """Side force (N, + leeward), lift (N, + up) and rolling moment about the car-body CG
     (N·m, + overturning to leeward) on each car of the train, shape ``(cars, n_steps)``,
-    sampled every ``dt_w`` (s); also ``time``, ``x`` (car centres, m) and the processes ``u``,
-    ``w`` (m/s, same shape).
+    sampled every ``dt_w`` (s); also ``time``, ``x`` (car centres, m), the processes ``u``,
+    ``w`` (m/s, same shape) and, for two cars or more, the synthesis ``report`` of each
+    component (:func:`train_load_processes`).
 
     Arguments as :func:`railwind.wind.car_loads.car_wind_loads`, plus ``cars`` and ``spacing``
     (m between neighbouring car centres). ``cars = 1`` returns that function's loads exactly.
@@ -184,4 +185,6 @@ def train_wind_loads(
     processes = train_load_processes(cars=cars, spacing=spacing, L=car.length, **common)
     u, w = processes["u"], processes["w"]
     loads = quasi_steady_loads(car, U, axes, u, w, arm)
-    return {"time": processes["time"], "x": x, "u": u, "w": w, **loads}
+    return {"time": processes["time"], "x": x, "u": u, "w": w, **loads} | {
+        "report": processes["report"]
+    }
