@@ -5,6 +5,7 @@ fallible allocations stop what the estimates miss without aborting the interpret
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import railwind
@@ -138,3 +139,14 @@ def test_a_study_case_above_the_memory_limit_fails_alone_and_the_others_complete
     status = {r.case.name: r.status for r in results}
     assert status == {"fine": "ok", "absurd": "failed", "fine-again": "ok"}
     assert "ConfigError" in results[1].error and "track.wavelength_min = 1e-09" in results[1].error
+
+
+def test_a_field_of_a_thousand_points_over_a_million_samples_is_refused(monkeypatch):
+    from railwind.wind.synthesis import synthesize_field
+
+    monkeypatch.setenv(budget.MEMORY_ENV, "4GiB")
+    # 1000 points × 1e6 samples (a 7-smooth FFT length) × 8 B × 2 (core and array) = 14.9 GiB
+    with pytest.raises(ConfigError, match=r"synthesized field would need 14\.9 GiB .*1000 points"):
+        synthesize_field(
+            np.linspace(0.0, 999.0, 1000), U=25.0, z=20.0, dt=1e-3, duration=1e3, seed=0
+        )

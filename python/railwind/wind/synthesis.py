@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from railwind import _railcore
+from railwind import _railcore, budget
 from railwind._checks import (
     SEED_LIMIT,
     choice,
@@ -80,6 +80,15 @@ class SynthesisGrid:
                 "samples; a synthesis needs at least 3 (one frequency line below Nyquist)"
             )
         return grid
+
+    def check_memory(self, points: int) -> None:
+        """Refuses a field of ``points`` processes on this grid above the memory limit
+        (:mod:`railwind.budget`): the core's FFT rows and the returned array."""
+        budget.check_memory(
+            "synthesized field",
+            2 * 8 * int(points) * self.fft_len,
+            f"{int(points)} points × {self.n_steps} samples at dt = {self.dt:g} s",
+        )
 
     @property
     def frequencies(self) -> NDArray[np.float64]:
@@ -166,6 +175,7 @@ def synthesize_field(
     if x_arr.size == 0:
         raise ConfigError("x must hold at least one point")
     grid = SynthesisGrid.with_lines(dt, duration)
+    grid.check_memory(x_arr.size)
     # Tabulated exactly at the synthesized lines (shifted ones too, for the double index),
     # so that the interpolation inside the core is exact at every line.
     lines = grid.df * np.arange(
@@ -225,6 +235,7 @@ def synthesize_points(
             f"got {s_arr.shape}"
         )
     grid = SynthesisGrid.with_lines(dt, duration)
+    grid.check_memory(c_arr.shape[1])
     # The points' positions only order the Markov path; the dense path keeps them as given.
     x = np.arange(c_arr.shape[1], dtype=np.float64)
     values, info = native(
