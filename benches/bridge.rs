@@ -1,15 +1,14 @@
-//! Criterion benches of the bridge under moving loads (`railcore::bridge` driven by
-//! `railcore::solver::integrate`): a full crossing of the default 10 × 32 m bridge by one
+//! Criterion benches of the bridge under moving loads (the moving-load run of
+//! `railcore::bridge::crossing`): a full crossing of the default 10 × 32 m bridge by one
 //! four-axle car at 60 m/s with Δt = 1e-4 s, and the cost per step as the number of modes
 //! (cut-off frequency) and of spans grows. Touches only the public API of railcore.
 //!
 //! Quick run: `cargo bench -p railcore --bench bridge -- --quick`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use railcore::bridge::{Bridge, BridgeParams, MovingForces};
-use railcore::solver::{Model, Options, integrate};
+use railcore::bridge::{Bridge, BridgeParams, MovingForces, moving_forces_run};
+use railcore::solver::Options;
 use std::hint::black_box;
-use std::ops::ControlFlow;
 use std::time::Duration;
 
 /// One car: four axles of 150 kN at 0, 2.5, 17.5 and 20 m [default, assumed; CRH3-like
@@ -17,24 +16,12 @@ use std::time::Duration;
 const OFFSETS: [f64; 4] = [0.0, 2.5, 17.5, 20.0];
 const LOADS: [f64; 4] = [1.5e5; 4];
 
+/// One crossing of `steps` steps from rest, through the moving-load run of railcore (the
+/// mid-span channels are recorded, as in every run); the last mid-span deflection.
 fn run(bridge: &Bridge, speed: f64, dt: f64, steps: usize) -> f64 {
     let mut model = MovingForces::new(bridge, &OFFSETS, &LOADS, speed, 0.0).expect("bench model");
-    let n = model.n_dof();
-    let mut last = 0.0;
-    integrate(
-        &mut model,
-        &vec![0.0; n],
-        &vec![0.0; n],
-        0.0,
-        steps,
-        &Options::new(dt),
-        |_, s| {
-            last = s.q[0];
-            ControlFlow::Continue(())
-        },
-    )
-    .expect("bench run");
-    last
+    let history = moving_forces_run(&mut model, None, steps, &Options::new(dt)).expect("bench run");
+    history.vertical_disp.last().copied().unwrap_or(0.0)
 }
 
 fn crossing(c: &mut Criterion) {

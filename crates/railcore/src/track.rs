@@ -2,7 +2,7 @@
 //! samples of them over a configurable wavelength band, measured profiles, and their
 //! evaluation at a wheel (value and x-derivative, per rail).
 //!
-//! Owns [`GermanSpectrum`], [`Component`], [`Band`], [`GenerateOptions`],
+//! Owns [`GermanSpectrum`], [`Level`], [`Component`], [`Band`], [`GenerateOptions`],
 //! [`generate`] and [`Irregularity`]. Relies on [`crate::rng`] (one stream per component,
 //! domain [`Domain::TRACK_IRREGULARITY`]) and [`crate::error`]. The rails' motion with the
 //! deck is the bridge's ([`crate::bridge::Bridge::rail_rows`]; zero on the rigid approach
@@ -23,6 +23,21 @@ pub enum Level {
     High,
 }
 
+impl std::str::FromStr for Level {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "low" => Ok(Self::Low),
+            "high" => Ok(Self::High),
+            _ => Err(Error::UnknownName {
+                kind: "level",
+                value: s.to_string(),
+                expected: "\"low\", \"high\"",
+            }),
+        }
+    }
+}
+
 /// One of the four irregularity components.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Component {
@@ -34,6 +49,23 @@ pub enum Component {
     CrossLevel,
     /// Gauge deviation, m.
     Gauge,
+}
+
+impl std::str::FromStr for Component {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "vertical" => Ok(Self::Vertical),
+            "alignment" => Ok(Self::Alignment),
+            "cross_level" => Ok(Self::CrossLevel),
+            "gauge" => Ok(Self::Gauge),
+            _ => Err(Error::UnknownName {
+                kind: "component",
+                value: s.to_string(),
+                expected: "\"vertical\", \"alignment\", \"cross_level\", \"gauge\"",
+            }),
+        }
+    }
 }
 
 impl Component {
@@ -103,6 +135,14 @@ pub struct Band {
     pub lambda_max: f64,
 }
 
+impl Band {
+    /// The default sample spacing for this band, m: λ_min / 16, sixteen samples per shortest
+    /// wavelength for the cubic interpolation of [`Irregularity::at`] [default, assumed].
+    pub fn default_spacing(&self) -> f64 {
+        self.lambda_min / 16.0
+    }
+}
+
 impl Default for Band {
     /// 1–80 m [default, assumed; physics §13: the paper's band is unknown].
     fn default() -> Self {
@@ -121,8 +161,7 @@ pub struct GenerateOptions {
     /// Start and end of the generated stretch, m.
     pub x_start: f64,
     pub x_end: f64,
-    /// Sample spacing, m (default λ_min / 16: sixteen samples per shortest wavelength for
-    /// the cubic interpolation of [`Irregularity::at`] [default, assumed]).
+    /// Sample spacing, m (default [`Band::default_spacing`]).
     pub dx: f64,
     /// Period of the sum of cosines, m: the lines sit at the multiples `k·2π/period` of
     /// the band; 0 picks twice the stretch (no repetition over it). A record of exactly
@@ -140,9 +179,18 @@ impl GenerateOptions {
             band,
             x_start,
             x_end,
-            dx: band.lambda_min / 16.0,
+            dx: band.default_spacing(),
             period: 0.0,
             seed,
+        }
+    }
+
+    /// These options over the wavelengths `band`, sampled at its default spacing.
+    pub fn with_band(self, band: Band) -> Self {
+        Self {
+            band,
+            dx: band.default_spacing(),
+            ..self
         }
     }
 }
@@ -296,6 +344,36 @@ impl Irregularity {
     /// The samples `[left vertical, right vertical, left lateral, right lateral]`, m.
     pub fn samples(&self) -> &[Vec<f64>; 4] {
         &self.values
+    }
+
+    /// Deviations and x-derivatives of both rails at each of `at` (m), as eight columns:
+    /// left vertical, right vertical, left lateral, right lateral, then their derivatives
+    /// in the same order (zero outside the table).
+    ///
+    /// Errors: `Allocation` if the columns do not fit in memory.
+    pub fn evaluate(&self, at: &[f64]) -> Result<[Vec<f64>; 8]> {
+        const COLUMNS: &str = "irregularity evaluation";
+        let mut cols: [Vec<f64>; 8] = Default::default();
+        for c in &mut cols {
+            memory::reserve(COLUMNS, c, at.len())?;
+        }
+        for &x in at {
+            let (l, r) = (self.at(x, true), self.at(x, false));
+            let row = [
+                l.vertical,
+                r.vertical,
+                l.lateral,
+                r.lateral,
+                l.d_vertical,
+                r.d_vertical,
+                l.d_lateral,
+                r.d_lateral,
+            ];
+            for (c, v) in cols.iter_mut().zip(row) {
+                c.push(v);
+            }
+        }
+        Ok(cols)
     }
 
     /// Deviations and x-derivatives of `left` (true) or the right rail at `x` (m).

@@ -4,12 +4,12 @@
 //! reference (analytic sine modes, RK4), with the static preload step of physics §12.
 
 use std::f64::consts::PI;
-use std::ops::ControlFlow;
 
 use railcore::bridge::{
-    AxisRows, Bridge, BridgeParams, Damping, GirderParams, MovingForces, SprungMass, TrackLayout,
+    Bridge, BridgeParams, Damping, GirderParams, MovingForces, SprungMass, TrackLayout,
+    moving_forces_run, sprung_mass_run,
 };
-use railcore::solver::{Model, Options, StaticOptions, integrate, static_equilibrium};
+use railcore::solver::{Options, StaticOptions};
 
 /// One undamped span (default girder) with a centred track.
 fn span(l: f64, e: f64, i: f64, m: f64) -> Bridge {
@@ -82,31 +82,9 @@ fn fe_midspan(
     t_end: f64,
 ) -> Vec<(f64, f64)> {
     let mut model = MovingForces::new(bridge, offsets, loads, v, 0.0).unwrap();
-    let mut rows = AxisRows::default();
-    bridge.midspan_rows(0, &mut rows).unwrap();
-    let n = model.n_dof();
-    let mut out = Vec::new();
     let steps = (t_end / dt).round() as usize;
-    integrate(
-        &mut model,
-        &vec![0.0; n],
-        &vec![0.0; n],
-        0.0,
-        steps,
-        &Options::new(dt),
-        |_, s| {
-            let w: f64 = rows
-                .vertical
-                .iter()
-                .enumerate()
-                .map(|(j, r)| r * s.q[rows.offset + j])
-                .sum();
-            out.push((s.t, w));
-            ControlFlow::Continue(())
-        },
-    )
-    .unwrap();
-    out
+    let h = moving_forces_run(&mut model, Some(0), steps, &Options::new(dt)).unwrap();
+    h.time.into_iter().zip(h.vertical_disp).collect()
 }
 
 const L: f64 = 32.0;
@@ -250,44 +228,24 @@ fn moving_sprung_mass_matches_the_semi_analytical_reference() {
     let (l, e, i, m, mv, kv, v) = VBI;
     let bridge = span(l, e, i, m);
     let mut model = SprungMass::new(&bridge, mv, kv, 0.0, None, v, 0.0).unwrap();
-    let n = model.n_dof();
     // Static preload on the rigid approach track, then the residual-acceleration check.
-    let stat =
-        static_equilibrium(&mut model, &vec![0.0; n], 0.0, &StaticOptions::default()).unwrap();
-    let zv = model.vehicle_dof();
-    assert!((stat.q[zv] + mv * 9.81 / kv).abs() < 1e-12);
-    let mut rows = AxisRows::default();
-    bridge.midspan_rows(0, &mut rows).unwrap();
     let dt = 1e-3;
     let steps = (l / v / dt).round() as usize;
-    let mut fe = Vec::new();
-    let mut a0 = f64::NAN;
-    integrate(
+    let h = sprung_mass_run(
         &mut model,
-        &stat.q,
-        &vec![0.0; n],
-        0.0,
+        Some(0),
         steps,
         &Options::new(dt),
-        |_, s| {
-            if s.step == 0 {
-                a0 = s.a.iter().fold(0.0f64, |x, a| x.max(a.abs()));
-            }
-            let w: f64 = rows
-                .vertical
-                .iter()
-                .enumerate()
-                .map(|(j, r)| r * s.q[rows.offset + j])
-                .sum();
-            fe.push((w, s.q[zv]));
-            ControlFlow::Continue(())
-        },
+        &StaticOptions::default(),
     )
     .unwrap();
+    assert!((h.vehicle_disp[0] + mv * 9.81 / kv).abs() < 1e-12);
+    let a0 = h.residual_acceleration;
     assert!(
         a0 < 0.01,
         "residual acceleration after the static step: {a0}"
     );
+    let fe: Vec<(f64, f64)> = h.vertical_disp.into_iter().zip(h.vehicle_disp).collect();
     let reference = sprung_mass_reference(10, 1e-4);
     let stride = 10; // reference step 1e-4 s, FE step 1e-3 s
     let peak_w = reference.iter().fold(0.0f64, |a, r| a.max(r.1.abs()));

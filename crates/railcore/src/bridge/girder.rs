@@ -96,6 +96,13 @@ impl Default for Damping {
 }
 
 impl Damping {
+    /// The damping ratio `ζ` (of every mode, or at the two Rayleigh frequencies).
+    pub fn ratio(&self) -> f64 {
+        match *self {
+            Damping::Modal { ratio } | Damping::Rayleigh { ratio, .. } => ratio,
+        }
+    }
+
     /// The modal damping coefficient `c_j` (1/s, for unit modal mass) at `ω_j` (rad/s).
     pub fn coefficient(&self, omega: f64) -> f64 {
         match *self {

@@ -6,14 +6,17 @@
 //! * [`modes`]: modal reduction, the mode table, and the rows from modal coordinates to
 //!   rail, deck and mid-span motion (and from nodal wind loads to modal forces).
 //! * [`moving`]: moving constant forces and a moving sprung mass, as [`crate::solver::Model`]s.
+//! * [`crossing`]: the moving-load run of either, recording the mid-span of one span.
 //!
 //! Relies on [`crate::solver`] and [`crate::error`]; knows nothing of wind or contact.
 
+pub mod crossing;
 pub mod fe;
 pub mod girder;
 pub mod modes;
 pub mod moving;
 
+pub use crossing::{MidspanHistory, moving_forces_run, sprung_mass_run};
 pub use girder::{BridgeParams, Damping, GirderParams, PierSprings, TrackLayout};
 pub use modes::{AxisRows, Bridge, ModeInfo, ModeKind, Rail, RailRows};
 pub use moving::{Contact, MovingForces, SprungMass};

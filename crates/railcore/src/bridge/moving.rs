@@ -60,6 +60,11 @@ impl<'a> MovingForces<'a> {
             rows: RailRows::default(),
         })
     }
+
+    /// The bridge crossed.
+    pub fn bridge(&self) -> &'a Bridge {
+        self.bridge
+    }
 }
 
 impl Model for MovingForces<'_> {
@@ -186,6 +191,11 @@ impl<'a> SprungMass<'a> {
             linear,
             rows: [RailRows::default(), RailRows::default()],
         })
+    }
+
+    /// The bridge crossed.
+    pub fn bridge(&self) -> &'a Bridge {
+        self.bridge
     }
 
     /// Position of the mass at time `t`, m.

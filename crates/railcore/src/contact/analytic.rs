@@ -202,6 +202,22 @@ fn sample(pieces: &[(f64, f64, Piece)], step: f64) -> (Vec<f64>, Vec<f64>) {
 }
 
 impl Profile {
+    /// A built-in analytic profile by name: `"lma"` ([`Profile::lma`]) or `"rail_60n"`
+    /// ([`Profile::rail_60n`]).
+    ///
+    /// Errors: `UnknownName` for another name.
+    pub fn builtin(name: &str) -> Result<Self> {
+        match name {
+            "lma" => Profile::lma(),
+            "rail_60n" => Profile::rail_60n(),
+            _ => Err(crate::Error::UnknownName {
+                kind: "built-in profile",
+                value: name.to_string(),
+                expected: "\"lma\", \"rail_60n\"",
+            }),
+        }
+    }
+
     /// The LMA wheel (flange back at y = −70 mm, flange height 28 mm), sampled every 0.1 mm.
     pub fn lma() -> Result<Self> {
         let (y, z) = sample(&LMA, 0.1);

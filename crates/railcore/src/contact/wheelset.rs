@@ -25,7 +25,7 @@ use super::kalker::{CreepForces, Creepages, coulomb_limit, linear, shen_hedrick_
 use super::profile::Profile;
 use super::search::{Placement, SidePair};
 use super::tables::{ContactTable, Patch, Patches, TableGrid, direct};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, all_finite, non_negative, positive};
 
 /// Rolling speed below which creepages are referred to this speed instead (m/s), so that a
 /// wheelset at rest gets finite creepages (and, through saturation, Coulomb-like forces).
@@ -52,7 +52,62 @@ pub struct EllipticPatch {
     pub normal: f64,
 }
 
+impl std::str::FromStr for CreepLaw {
+    type Err = Error;
+    /// `"linear"`, `"shen_hedrick_elkins"` or `"fastsim"` (on the default grid; see
+    /// [`CreepLaw::with_grid`]).
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "linear" => Ok(Self::Linear),
+            "shen_hedrick_elkins" => Ok(Self::ShenHedrickElkins),
+            "fastsim" => Ok(Self::Fastsim(FastsimGrid::default())),
+            _ => Err(Error::UnknownName {
+                kind: "creep law",
+                value: s.to_string(),
+                expected: "\"linear\", \"shen_hedrick_elkins\", \"fastsim\"",
+            }),
+        }
+    }
+}
+
 impl CreepLaw {
+    /// FASTSIM on `cells` strips and `cells` cells per strip; the other laws have no grid
+    /// and stay as they are.
+    pub fn with_grid(self, cells: usize) -> Self {
+        match self {
+            CreepLaw::Fastsim(_) => CreepLaw::Fastsim(FastsimGrid {
+                strips: cells,
+                cells,
+            }),
+            law => law,
+        }
+    }
+
+    /// Creep forces on the wheel of one Hertz `patch` of wheel and rail of Young's modulus
+    /// `e` (Pa) and Poisson's ratio `nu`, friction `mu`, for the creepages `s`: Kalker's
+    /// coefficients at `a/b` and `nu`, the shear modulus `G = E / (2(1 + ν))`, then
+    /// [`CreepLaw::forces`].
+    ///
+    /// Errors: `InvalidArgument` naming `a`, `b`, `E` (not > 0), `N` or `mu` (negative);
+    /// `NonFinite` for the creepages; those of [`super::kalker::coefficients`] for `nu`.
+    pub fn patch_forces(
+        &self,
+        patch: &EllipticPatch,
+        s: &Creepages,
+        e: f64,
+        nu: f64,
+        mu: f64,
+    ) -> Result<CreepForces> {
+        let (a, b) = (positive("a", patch.a)?, positive("b", patch.b)?);
+        let e = positive("E", e)?;
+        non_negative("N", patch.normal)?;
+        non_negative("mu", mu)?;
+        all_finite("creepages", &[s.xi_x, s.xi_y, s.spin])?;
+        let k = super::kalker::coefficients(a / b, nu)?;
+        let g = e / (2.0 * (1.0 + nu));
+        Ok(self.forces(&k, g, patch, mu, s))
+    }
+
     /// Creep forces on the wheel of `patch` for the creepages `s`, with Kalker's coefficients
     /// `k`, shear modulus `g` (Pa) and friction `mu`.
     pub fn forces(

@@ -6,13 +6,15 @@
 //! scales as `1/V` and the modes follow for any speed from one linearization; the linear
 //! critical speed is the lowest V at which a damping ratio crosses zero.
 //!
-//! Owns [`TrackLinearization`], [`TrackMode`], [`linearize_on_track`] and
+//! Owns [`TrackLinearization`], [`TrackMode`], [`linearize_on_track`] (with
+//! [`linearize_on_approach`], which builds the bridge and the contact first) and
 //! [`linear_critical_speed`]. Relies on [`super::run::equilibrium`], the public
 //! [`crate::solver::Model`] interface of [`CoupledSystem`], [`super::quadratic_eigen`] and the
 //! kinetic-energy naming of [`crate::vehicle::modes::name_mode`].
 
-use crate::bridge::Bridge;
-use crate::contact::WheelsetContact;
+use crate::bridge::{Bridge, BridgeParams};
+use crate::contact::profile::Profile;
+use crate::contact::{ContactParams, WheelsetContact};
 use crate::error::{Error, Result, positive};
 use crate::solver::model::{Model, Tangent};
 use crate::solver::statics::StaticOptions;
@@ -110,6 +112,35 @@ pub fn linearize_on_track(
         stiffness: sum(vehicle.stiffness(), &k_all),
         equilibrium: eq,
     })
+}
+
+/// The car on the approach track before a bridge of `bridge`, its leading wheelset at
+/// `x_start` (m; the car must stand wholly off the bridge), on `wheel` and `rail` profiles
+/// in the contact of `contact`: builds the bridge and the contact, then
+/// [`linearize_on_track`] with the default static solve.
+///
+/// Errors: those of [`Bridge::new`], [`WheelsetContact::new`] and [`linearize_on_track`].
+pub fn linearize_on_approach(
+    vehicle: &Vehicle,
+    bridge: BridgeParams,
+    wheel: &Profile,
+    rail: &Profile,
+    contact: &ContactParams,
+    x_start: f64,
+) -> Result<TrackLinearization> {
+    let bridge = Bridge::new(bridge)?;
+    let contact = WheelsetContact::new(wheel, rail, contact)?;
+    let params = SystemParams {
+        x_start,
+        ..SystemParams::default()
+    };
+    linearize_on_track(
+        vehicle,
+        &bridge,
+        &contact,
+        params,
+        &StaticOptions::default(),
+    )
 }
 
 /// `Bᵀ K_t B` and `Bᵀ C_t B` over the first `n` DOFs; a nonzero entry on a later DOF (a

@@ -1,9 +1,9 @@
 //! Degree-of-freedom indexing of the car: which bodies there are, which motions each body
 //! has, and where each motion sits in the state vector.
 //!
-//! Owns [`Body`], [`Motion`], [`DofSet`] and [`Layout`]. Relies on nothing else. Seven rigid
-//! bodies in this order: the car body, the front and rear bogie frames, and wheelsets 1–4
-//! (1 leading, 1–2 under the front bogie). Each body has lateral `y`, vertical `z`, roll,
+//! Owns [`Body`], [`Motion`], [`DofSet`] and [`Layout`]. Relies on [`crate::error`] only.
+//! Seven rigid bodies in this order: the car body, the front and rear bogie frames, and
+//! wheelsets 1–4 (1 leading, 1–2 under the front bogie). Each body has lateral `y`, vertical `z`, roll,
 //! pitch and yaw (35 DOF), or in addition longitudinal `x` (42 DOF). The DOFs of one body are
 //! contiguous, in the order x, y, z, roll, pitch, yaw (x absent in the 35-DOF set). A
 //! wheelset's pitch is the perturbation of its spin about the axle.
@@ -49,6 +49,22 @@ impl Body {
             Body::Bogie(i) => format!("bogie{}", i + 1),
             Body::Wheelset(i) => format!("wheelset{}", i + 1),
         }
+    }
+}
+
+impl std::str::FromStr for Body {
+    type Err = crate::Error;
+    /// A body by its [`Body::name`].
+    fn from_str(s: &str) -> crate::Result<Self> {
+        Body::ALL
+            .into_iter()
+            .find(|b| b.name() == s)
+            .ok_or_else(|| crate::Error::UnknownName {
+                kind: "body",
+                value: s.to_string(),
+                expected: "\"carbody\", \"bogie1\", \"bogie2\", \"wheelset1\", \"wheelset2\", \
+                           \"wheelset3\", \"wheelset4\"",
+            })
     }
 }
 

@@ -101,6 +101,22 @@ pub enum SupportKind {
     Hertz,
 }
 
+impl std::str::FromStr for SupportKind {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "free" => Ok(Self::Free),
+            "rigid" => Ok(Self::Rigid),
+            "hertz" => Ok(Self::Hertz),
+            _ => Err(crate::Error::UnknownName {
+                kind: "support",
+                value: s.to_string(),
+                expected: "\"free\", \"rigid\", \"hertz\"",
+            }),
+        }
+    }
+}
+
 /// The modes of the car of `params` with DOF set `set` on the support `kind`, with every
 /// DOF of `hold` held in addition (e.g. the bogie frames, for the car body alone).
 ///

@@ -1,0 +1,133 @@
+//! The moving-load run: one of the simple vehicles of [`super::moving`] crosses the bridge
+//! and the mid-span motion of one span is recorded at every step. Moving forces start from
+//! rest, a sprung mass from its static equilibrium (the preload step of physics §12).
+//!
+//! Owns [`MidspanHistory`], [`moving_forces_run`] and [`sprung_mass_run`]. Relies on
+//! [`super::modes`] (the mid-span rows) and [`crate::solver`] (the integrator and the
+//! static solve).
+
+use std::ops::ControlFlow;
+
+use super::modes::{AxisRows, Bridge};
+use super::moving::{MovingForces, SprungMass};
+use crate::error::Result;
+use crate::memory;
+use crate::solver::{Model, Options, StaticOptions, integrate, static_equilibrium};
+
+/// What the recorded channels are for, in allocation errors.
+const CHANNELS: &str = "moving-load channels";
+
+/// The recorded channels of a moving-load run, one value per step (the first at t = 0).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MidspanHistory {
+    /// Time, s.
+    pub time: Vec<f64>,
+    /// Mid-span vertical displacement, m (up).
+    pub vertical_disp: Vec<f64>,
+    /// Mid-span vertical acceleration, m/s² (up).
+    pub vertical_acc: Vec<f64>,
+    /// Mid-span lateral displacement, m (to the left).
+    pub lateral_disp: Vec<f64>,
+    /// Sprung mass only (else empty): its displacement from the unloaded spring, m (up).
+    pub vehicle_disp: Vec<f64>,
+    /// Sprung mass only (else empty): its acceleration, m/s² (up).
+    pub vehicle_acc: Vec<f64>,
+    /// Largest |acceleration| of any DOF at t = 0: the residual of the static step for a
+    /// sprung mass (model units, m/s² for the mass).
+    pub residual_acceleration: f64,
+}
+
+/// Axle loads crossing the bridge from rest: `n_steps` steps of `options`, mid-span of
+/// `span` (`None`: the middle span, `spans / 2`).
+///
+/// Errors: `InvalidArgument` naming `span`, and those of [`integrate`].
+pub fn moving_forces_run(
+    model: &mut MovingForces<'_>,
+    span: Option<usize>,
+    n_steps: usize,
+    options: &Options,
+) -> Result<MidspanHistory> {
+    let bridge = model.bridge();
+    let at_rest = |m: &mut MovingForces<'_>| memory::zeros("initial state", m.n_dof());
+    drive(bridge, model, span, n_steps, options, None, at_rest)
+}
+
+/// A sprung mass crossing the bridge from its static equilibrium (solved with `statics`):
+/// channels as [`moving_forces_run`] plus the mass' own.
+///
+/// Errors: those of [`moving_forces_run`] and of [`static_equilibrium`].
+pub fn sprung_mass_run(
+    model: &mut SprungMass<'_>,
+    span: Option<usize>,
+    n_steps: usize,
+    options: &Options,
+    statics: &StaticOptions,
+) -> Result<MidspanHistory> {
+    let bridge = model.bridge();
+    let zv = model.vehicle_dof();
+    let at_equilibrium = |m: &mut SprungMass<'_>| -> Result<Vec<f64>> {
+        let unloaded = memory::zeros("initial state", m.n_dof())?;
+        Ok(static_equilibrium(m, &unloaded, 0.0, statics)?.q)
+    };
+    drive(
+        bridge,
+        model,
+        span,
+        n_steps,
+        options,
+        Some(zv),
+        at_equilibrium,
+    )
+}
+
+/// Integrates `model` from the displacements `start` gives (at rest) and records the
+/// mid-span of `span` (and the DOF `vehicle`, if any) at every step.
+fn drive<M: Model>(
+    bridge: &Bridge,
+    model: &mut M,
+    span: Option<usize>,
+    n_steps: usize,
+    options: &Options,
+    vehicle: Option<usize>,
+    start: impl FnOnce(&mut M) -> Result<Vec<f64>>,
+) -> Result<MidspanHistory> {
+    let mut rows = AxisRows::default();
+    bridge.midspan_rows(span.unwrap_or(bridge.params().spans / 2), &mut rows)?;
+    let q0 = start(model)?;
+    let mut out = MidspanHistory::default();
+    let steps = n_steps.saturating_add(1);
+    for channel in [
+        &mut out.time,
+        &mut out.vertical_disp,
+        &mut out.vertical_acc,
+        &mut out.lateral_disp,
+    ] {
+        memory::reserve(CHANNELS, channel, steps)?;
+    }
+    if vehicle.is_some() {
+        memory::reserve(CHANNELS, &mut out.vehicle_disp, steps)?;
+        memory::reserve(CHANNELS, &mut out.vehicle_acc, steps)?;
+    }
+    let v0 = memory::zeros("initial state", q0.len())?;
+    let dot = |r: &[f64], x: &[f64]| -> f64 {
+        r.iter()
+            .enumerate()
+            .map(|(j, r)| r * x[rows.offset + j])
+            .sum()
+    };
+    integrate(model, &q0, &v0, 0.0, n_steps, options, |_, s| {
+        if s.step == 0 {
+            out.residual_acceleration = s.a.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        }
+        out.time.push(s.t);
+        out.vertical_disp.push(dot(&rows.vertical, s.q));
+        out.vertical_acc.push(dot(&rows.vertical, s.a));
+        out.lateral_disp.push(dot(&rows.lateral, s.q));
+        if let Some(k) = vehicle {
+            out.vehicle_disp.push(s.q[k]);
+            out.vehicle_acc.push(s.a[k]);
+        }
+        ControlFlow::Continue(())
+    })?;
+    Ok(out)
+}
