@@ -1,5 +1,7 @@
 """Type stubs of the native module built from crates/railwind-py (a translation table of
-railcore). Errors arrive as ValueError; the Python wrappers turn them into ConfigError."""
+railcore). Errors arrive as the exceptions of railwind.errors: ConfigError for bad input
+(with ``name``, ``value`` …), NumericalError for a singular matrix or a failed factorization,
+SolverError (``time``, ``iterations``, ``residual``) for a solve that did not converge."""
 
 from typing import Any
 
@@ -91,7 +93,7 @@ def vehicle_modes(
 
 # --- bridge (railcore::bridge, moving-load runs of railcore::solver) ---
 
-def bridge_modes(bridge: dict[str, object]) -> dict[str, object]: ...
+def bridge_modes(bridge: dict[str, object]) -> dict[str, Any]: ...
 def bridge_wind_modal_forces(
     bridge: dict[str, object],
     drag: NDArray[np.float64],
@@ -244,6 +246,8 @@ def modes_on_track(
     wheel: ProfileData,
     rail: ProfileData,
     contact: dict[str, Any],
+    bridge: dict[str, Any],
+    x_start: float,
     speed: float,
 ) -> tuple[
     NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], list[str], NDArray[np.float64]
@@ -254,6 +258,8 @@ def linear_critical_speed_on_track(
     wheel: ProfileData,
     rail: ProfileData,
     contact: dict[str, Any],
+    bridge: dict[str, Any],
+    x_start: float,
     v_min: float,
     v_max: float,
     step: float,

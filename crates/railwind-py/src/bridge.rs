@@ -1,47 +1,19 @@
-//! Bindings of `railcore::bridge` and the moving-load runs of `railcore::solver`: the mode
-//! table and shapes of a bridge, and the responses to moving forces and a moving sprung
+//! Bindings of `railcore::bridge`: the mode table and shapes of a bridge, and the
+//! moving-load runs (`railcore::bridge::crossing`) of moving forces and a moving sprung
 //! mass. Bridge parameters arrive as one dict (keys as in `railwind.bridge.Bridge`), every
 //! key optional with railcore's default.
-
-use std::ops::ControlFlow;
 
 use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use railcore::bridge::{
-    AxisRows, Bridge, BridgeParams, Contact, Damping, MovingForces, PierSprings, SprungMass,
-    moving::Unsprung,
+    Bridge, BridgeParams, Contact, Damping, MidspanHistory, MovingForces, PierSprings, SprungMass,
+    moving::Unsprung, moving_forces_run, sprung_mass_run,
 };
-use railcore::solver::{Model, Options, Params, StaticOptions, integrate, static_equilibrium};
+use railcore::solver::{Options, Params, StaticOptions};
 
 use crate::{dict_value, to_py};
-
-/// railcore's errors for Python: the solver failure becomes `railwind.SolverError` with
-/// `time`, `iterations` and `residual` attributes; everything else a `ValueError`.
-pub(crate) fn to_py_solver(error: railcore::Error) -> PyErr {
-    if let railcore::Error::Solver {
-        time,
-        iterations,
-        residual,
-        ..
-    } = error
-    {
-        let message = error.to_string();
-        return Python::attach(|py| {
-            let made = (|| -> PyResult<PyErr> {
-                let class = py.import("railwind.errors")?.getattr("SolverError")?;
-                let exc = class.call1((message.clone(),))?;
-                exc.setattr("time", time)?;
-                exc.setattr("iterations", iterations)?;
-                exc.setattr("residual", residual)?;
-                Ok(PyErr::from_value(exc))
-            })();
-            made.unwrap_or_else(|e| e)
-        });
-    }
-    to_py(error)
-}
 
 fn get<'py, T: FromPyObjectOwned<'py>>(
     d: &Bound<'py, PyDict>,
@@ -66,7 +38,7 @@ pub(crate) fn params(d: &Bound<'_, PyDict>) -> PyResult<BridgeParams> {
     g.j_torsion = get(d, "J_torsion", g.j_torsion)?;
     g.mass_per_length = get(d, "mass_per_length", g.mass_per_length)?;
     g.polar_mass_per_length = get(d, "polar_mass_per_length", g.polar_mass_per_length)?;
-    let ratio = get(d, "damping_ratio", 0.02)?;
+    let ratio = get(d, "damping_ratio", p.damping.ratio())?;
     p.damping = match get::<Option<(f64, f64)>>(d, "rayleigh_frequencies", None)? {
         Some((f1, f2)) => Damping::Rayleigh { ratio, f1, f2 },
         None => Damping::Modal { ratio },
@@ -133,58 +105,19 @@ fn options(
     })
 }
 
-/// Channels recorded at the mid-span of one span.
-struct Recorder {
-    rows: AxisRows,
-    time: Vec<f64>,
-    w: Vec<f64>,
-    a: Vec<f64>,
-    v: Vec<f64>,
-    extra: Vec<f64>,
-}
-
-impl Recorder {
-    fn new(b: &Bridge, span: usize) -> railcore::Result<Self> {
-        let mut rows = AxisRows::default();
-        b.midspan_rows(span, &mut rows)?;
-        Ok(Self {
-            rows,
-            time: Vec::new(),
-            w: Vec::new(),
-            a: Vec::new(),
-            v: Vec::new(),
-            extra: Vec::new(),
-        })
+/// The channels of a moving-load run as a dict (`vehicle_disp`, `vehicle_acc` only for a
+/// sprung mass).
+fn history_dict(py: Python<'_>, h: MidspanHistory, vehicle: bool) -> PyResult<Bound<'_, PyDict>> {
+    let out = PyDict::new(py);
+    out.set_item("time", h.time.into_pyarray(py))?;
+    out.set_item("midspan_vertical_disp", h.vertical_disp.into_pyarray(py))?;
+    out.set_item("midspan_vertical_acc", h.vertical_acc.into_pyarray(py))?;
+    out.set_item("midspan_lateral_disp", h.lateral_disp.into_pyarray(py))?;
+    if vehicle {
+        out.set_item("vehicle_disp", h.vehicle_disp.into_pyarray(py))?;
+        out.set_item("vehicle_acc", h.vehicle_acc.into_pyarray(py))?;
     }
-
-    fn push(&mut self, t: f64, q: &[f64], a: &[f64]) {
-        let dot = |r: &[f64], x: &[f64]| -> f64 {
-            r.iter()
-                .enumerate()
-                .map(|(j, r)| r * x[self.rows.offset + j])
-                .sum()
-        };
-        self.time.push(t);
-        self.w.push(dot(&self.rows.vertical, q));
-        self.a.push(dot(&self.rows.vertical, a));
-        self.v.push(dot(&self.rows.lateral, q));
-    }
-
-    fn into_dict<'py>(self, py: Python<'py>, extra: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
-        let out = PyDict::new(py);
-        out.set_item("time", self.time.into_pyarray(py))?;
-        out.set_item("midspan_vertical_disp", self.w.into_pyarray(py))?;
-        out.set_item("midspan_vertical_acc", self.a.into_pyarray(py))?;
-        out.set_item("midspan_lateral_disp", self.v.into_pyarray(py))?;
-        if let Some(name) = extra {
-            out.set_item(name, self.extra.into_pyarray(py))?;
-        }
-        Ok(out)
-    }
-}
-
-fn check_span(b: &Bridge, span: Option<usize>) -> usize {
-    span.unwrap_or(b.params().spans / 2)
+    Ok(out)
 }
 
 /// Response to axle loads `loads` (N, downward) at `offsets` (m behind the first axle)
@@ -210,29 +143,15 @@ pub fn moving_load_response<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let p = params(bridge)?;
     let (offsets, loads) = (offsets.as_slice()?, loads.as_slice()?);
-    let rec = py
-        .detach(|| -> railcore::Result<Recorder> {
+    let history = py
+        .detach(|| -> railcore::Result<MidspanHistory> {
             let b = Bridge::new(p)?;
             let opt = options(dt, rho_inf, rel_tol, max_iterations)?;
             let mut model = MovingForces::new(&b, offsets, loads, speed, x0)?;
-            let mut rec = Recorder::new(&b, check_span(&b, span))?;
-            let n = model.n_dof();
-            integrate(
-                &mut model,
-                &vec![0.0; n],
-                &vec![0.0; n],
-                0.0,
-                n_steps,
-                &opt,
-                |_, s| {
-                    rec.push(s.t, s.q, s.a);
-                    ControlFlow::Continue(())
-                },
-            )?;
-            Ok(rec)
+            moving_forces_run(&mut model, span, n_steps, &opt)
         })
-        .map_err(to_py_solver)?;
-    rec.into_dict(py, None)
+        .map_err(to_py)?;
+    history_dict(py, history, false)
 }
 
 /// Response to a sprung mass `mass` (kg) on `stiffness` (N/m) and `damping` (N·s/m),
@@ -267,37 +186,15 @@ pub fn sprung_mass_response<'py>(
             stiffness: contact_stiffness.unwrap_or(f64::NAN),
         },
     });
-    let (rec, acc) = py
-        .detach(|| -> railcore::Result<(Recorder, Vec<f64>)> {
+    let history = py
+        .detach(|| -> railcore::Result<MidspanHistory> {
             let b = Bridge::new(p)?;
             let opt = options(dt, rho_inf, rel_tol, max_iterations)?;
             let mut model = SprungMass::new(&b, mass, stiffness, damping, unsprung, speed, x0)?;
-            let mut rec = Recorder::new(&b, check_span(&b, span))?;
-            let n = model.n_dof();
-            let zv = model.vehicle_dof();
-            let q0 =
-                static_equilibrium(&mut model, &vec![0.0; n], 0.0, &StaticOptions::default())?.q;
-            let mut acc = Vec::new();
-            integrate(
-                &mut model,
-                &q0,
-                &vec![0.0; n],
-                0.0,
-                n_steps,
-                &opt,
-                |_, s| {
-                    rec.push(s.t, s.q, s.a);
-                    rec.extra.push(s.q[zv]);
-                    acc.push(s.a[zv]);
-                    ControlFlow::Continue(())
-                },
-            )?;
-            Ok((rec, acc))
+            sprung_mass_run(&mut model, span, n_steps, &opt, &StaticOptions::default())
         })
-        .map_err(to_py_solver)?;
-    let out = rec.into_dict(py, Some("vehicle_disp"))?;
-    out.set_item("vehicle_acc", acc.into_pyarray(py))?;
-    Ok(out)
+        .map_err(to_py)?;
+    history_dict(py, history, true)
 }
 
 /// The modal forces of nodal wind loads per unit length (N/m, N/m, N·m/m at the deck

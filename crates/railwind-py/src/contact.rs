@@ -6,7 +6,6 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use railcore::contact::fastsim::FastsimGrid;
 use railcore::contact::kalker::{Creepages, coefficients};
 use railcore::contact::profile::{Profile, ProfileKind, TextOptions};
 use railcore::contact::search::Placement;
@@ -16,7 +15,7 @@ use railcore::contact::{
     WheelsetContact, WheelsetState,
 };
 
-use crate::{pick, to_py};
+use crate::to_py;
 
 /// A profile as `(kind, y, z, inclination, name)`: the plain data the Python profiles pass.
 pub(crate) type ProfileIn<'py> = (
@@ -106,15 +105,7 @@ pub fn profile_read<'py>(
 /// A built-in analytic profile: "lma" or "rail_60n".
 #[pyfunction]
 pub fn profile_builtin<'py>(py: Python<'py>, name: &str) -> PyResult<ProfileData<'py>> {
-    let make: fn() -> railcore::Result<Profile> = pick(
-        "built-in profile",
-        name,
-        &[
-            ("lma", Profile::lma as fn() -> _),
-            ("rail_60n", Profile::rail_60n),
-        ],
-    )?;
-    Ok(export(py, make().map_err(to_py)?))
+    Ok(export(py, Profile::builtin(name).map_err(to_py)?))
 }
 
 /// Hertz contact: (a, b, p0, approach) in m, m, Pa, m.
@@ -131,7 +122,8 @@ pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> PyResult<(f64, f64, f64)> 
     Ok((c.c11, c.c22, c.c23))
 }
 
-/// Creep forces on the wheel (fx, fy, mz) of one Hertz contact, N and N·m.
+/// Creep forces on the wheel (fx, fy, mz) of one Hertz contact, N and N·m, under `law`
+/// ("linear", "shen_hedrick_elkins" or "fastsim" on `grid` strips and cells).
 #[pyfunction]
 #[pyo3(signature = (a, b, n, xi_x, xi_y, spin, mu, e, nu, law, grid=40))]
 #[allow(clippy::too_many_arguments)]
@@ -148,28 +140,10 @@ pub fn creep_forces(
     law: &str,
     grid: usize,
 ) -> PyResult<(f64, f64, f64)> {
-    let grid = FastsimGrid {
-        strips: grid,
-        cells: grid,
-    };
-    let law = pick(
-        "creep law",
-        law,
-        &[
-            ("linear", CreepLaw::Linear),
-            ("shen_hedrick_elkins", CreepLaw::ShenHedrickElkins),
-            ("fastsim", CreepLaw::Fastsim(grid)),
-        ],
-    )?;
-    let check = |name: &'static str, v: f64| railcore::error::positive(name, v).map_err(to_py);
-    let (a, b, e) = (check("a", a)?, check("b", b)?, check("E", e)?);
-    railcore::error::non_negative("N", n).map_err(to_py)?;
-    railcore::error::non_negative("mu", mu).map_err(to_py)?;
-    railcore::error::all_finite("creepages", &[xi_x, xi_y, spin]).map_err(to_py)?;
-    let k = coefficients(a / b, nu).map_err(to_py)?;
-    let g = e / (2.0 * (1.0 + nu));
+    let law = law.parse::<CreepLaw>().map_err(to_py)?.with_grid(grid);
+    let patch = EllipticPatch { a, b, normal: n };
     let s = Creepages { xi_x, xi_y, spin };
-    let f = law.forces(&k, g, &EllipticPatch { a, b, normal: n }, mu, &s);
+    let f = law.patch_forces(&patch, &s, e, nu, mu).map_err(to_py)?;
     Ok((f.fx, f.fy, f.mz))
 }
 
@@ -245,20 +219,11 @@ fn wheelset_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
         "creep_law",
         "shen_hedrick_elkins".to_string(),
     )?;
-    let grid: usize = crate::dict_value(d, "contact parameter", "fastsim_grid", 40)?;
-    let grid = FastsimGrid {
-        strips: grid.max(2),
-        cells: grid.max(2),
-    };
-    let creep_law = pick(
-        "creep_law",
-        &law,
-        &[
-            ("shen_hedrick_elkins", CreepLaw::ShenHedrickElkins),
-            ("linear", CreepLaw::Linear),
-            ("fastsim", CreepLaw::Fastsim(grid)),
-        ],
-    )?;
+    let grid: Option<usize> = crate::dict_value(d, "contact parameter", "fastsim_grid", None)?;
+    let mut creep_law = law.parse::<CreepLaw>().map_err(to_py)?;
+    if let Some(cells) = grid {
+        creep_law = creep_law.with_grid(cells);
+    }
     let tables: bool = crate::dict_value(d, "contact parameter", "tables", true)?;
     Ok(ContactParams {
         gauge: get("gauge", p.gauge)?,

@@ -4,24 +4,21 @@
 //! interpreter, calls one railcore function and converts the result or the error. No physics
 //! lives here; the typed, documented API is the Python package `railwind`.
 
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 mod bridge;
 mod contact;
+mod errors;
 mod on_track;
 mod system;
 mod track;
 mod vehicle;
 mod wind;
 
-/// railcore's errors become `ValueError`s whose message names the argument and its value.
-fn to_py(error: railcore::Error) -> PyErr {
-    PyValueError::new_err(error.to_string())
-}
+pub(crate) use errors::{config_error, to_py};
 
 /// The value of `key` in a parameter dict from Python, or `default` when it is missing or
-/// `None`; a value of the wrong type is a `ValueError` naming `what` and the key.
+/// `None`; a value of the wrong type is a `ConfigError` naming `what` and the key.
 fn dict_value<'py, T: FromPyObjectOwned<'py>>(
     d: &Bound<'py, pyo3::types::PyDict>,
     what: &str,
@@ -31,12 +28,14 @@ fn dict_value<'py, T: FromPyObjectOwned<'py>>(
     match d.get_item(key)? {
         Some(v) if !v.is_none() => v
             .extract::<T>()
-            .map_err(|_| PyValueError::new_err(format!("{what} {key} has the wrong type: {v}"))),
+            .map_err(|_| config_error(format!("{what} {key} has the wrong type: {v}"))),
         _ => Ok(default),
     }
 }
 
-/// A name from Python mapped through a table, or a `ValueError` listing the choices.
+/// A name from Python mapped through a table, or a `ConfigError` listing the choices. Only
+/// the wind bindings still use it: their names (hold, factorization, indexing) belong to the
+/// wind synthesis, whose enums are to parse themselves (`FromStr`) as every other one does.
 fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
     table
         .iter()
@@ -44,7 +43,7 @@ fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
         .map(|(_, value)| *value)
         .ok_or_else(|| {
             let names: Vec<&str> = table.iter().map(|(key, _)| *key).collect();
-            PyValueError::new_err(format!(
+            config_error(format!(
                 "unknown {kind} {name:?}; expected one of {names:?}"
             ))
         })

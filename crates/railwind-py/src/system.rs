@@ -8,12 +8,11 @@ use std::collections::HashMap;
 use numpy::{
     IntoPyArray, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods,
 };
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use railcore::bridge::Bridge;
-use railcore::contact::{ContactParams, CreepLaw, WheelsetContact};
+use railcore::contact::{ContactParams, WheelsetContact};
 use railcore::solver::{Options, Params, StaticOptions};
 use railcore::system::{
     CoupledSystem, RailPads, RunOptions, RunResult, Status, SystemParams, WindLoads,
@@ -23,10 +22,10 @@ use railcore::track::Irregularity;
 use railcore::vehicle::{CarBodyLoad, Vehicle};
 use railcore::wind::synthesis::Hold;
 
-use crate::bridge::{params as bridge_params, to_py_solver};
+use crate::bridge::params as bridge_params;
 use crate::contact::{ProfileIn, import as import_profile};
 use crate::vehicle::{dof_set, params as vehicle_params};
-use crate::{dict_value, pick, to_py};
+use crate::{config_error, dict_value, pick, to_py};
 
 fn item<'py, T: FromPyObjectOwned<'py>>(
     d: &Bound<'py, PyDict>,
@@ -43,16 +42,9 @@ pub(crate) fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
     p.mu = item(d, "friction", p.mu)?;
     p.r0 = item(d, "r0", p.r0)?;
     p.flange_back_distance = item(d, "flange_back_distance", p.flange_back_distance)?;
-    let law: String = item(d, "creep_law", "shen_hedrick_elkins".to_string())?;
-    p.creep_law = pick(
-        "creep_law",
-        &law,
-        &[
-            ("shen_hedrick_elkins", CreepLaw::ShenHedrickElkins),
-            ("linear", CreepLaw::Linear),
-            ("fastsim", CreepLaw::Fastsim(Default::default())),
-        ],
-    )?;
+    if let Some(law) = item::<Option<String>>(d, "creep_law", None)? {
+        p.creep_law = law.parse().map_err(to_py)?;
+    }
     Ok(p)
 }
 
@@ -74,8 +66,8 @@ fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
     Ok(p)
 }
 
-/// The rail-pad layer: on with `rail_pads = True` or any of its keys (the others keep
-/// their defaults, `railcore::system::RailPads`); off when none is given.
+/// The rail-pad layer: on with `rail_pads = True`, each value given or
+/// `railcore::system::RailPads`' default; off otherwise, and then no value may be given.
 fn rail_pads(d: &Bound<'_, PyDict>) -> PyResult<Option<RailPads>> {
     const KEYS: [&str; 6] = [
         "rail_mass_vertical",
@@ -85,11 +77,14 @@ fn rail_pads(d: &Bound<'_, PyDict>) -> PyResult<Option<RailPads>> {
         "rail_pad_damping_vertical",
         "rail_pad_damping_lateral",
     ];
-    let mut any = item(d, "rail_pads", false)?;
-    for key in KEYS {
-        any |= !d.get_item(key)?.is_none_or(|v| v.is_none());
-    }
-    if !any {
+    if !item(d, "rail_pads", false)? {
+        for key in KEYS {
+            if !d.get_item(key)?.is_none_or(|v| v.is_none()) {
+                return Err(config_error(format!(
+                    "setting {key} is given but rail_pads is false (the pad layer is off)"
+                )));
+            }
+        }
         return Ok(None);
     }
     let mut r = RailPads::default();
@@ -135,7 +130,7 @@ struct WindIn<'py> {
 /// loads), all of one shape: `(samples,)` for one car or `(cars, samples)` for a train.
 fn car_body_loads(arrays: &[PyReadonlyArrayDyn<'_, f64>]) -> PyResult<Vec<Vec<CarBodyLoad>>> {
     if arrays.len() != 3 && arrays.len() != 5 {
-        return Err(PyValueError::new_err(format!(
+        return Err(config_error(format!(
             "car_loads: expected 3 arrays (side, lift, roll) or 5 (side, lift, roll, pitch, \
              yaw), got {}",
             arrays.len()
@@ -143,12 +138,12 @@ fn car_body_loads(arrays: &[PyReadonlyArrayDyn<'_, f64>]) -> PyResult<Vec<Vec<Ca
     }
     let shape = arrays[0].shape().to_vec();
     if shape.is_empty() || shape.len() > 2 {
-        return Err(PyValueError::new_err(format!(
+        return Err(config_error(format!(
             "car_loads: arrays must be (samples,) or (cars, samples), got shape {shape:?}"
         )));
     }
     if let Some(bad) = arrays.iter().position(|a| a.shape() != shape.as_slice()) {
-        return Err(PyValueError::new_err(format!(
+        return Err(config_error(format!(
             "car_loads: array {bad} has shape {:?}, array 0 has {shape:?}",
             arrays[bad].shape()
         )));
@@ -179,6 +174,7 @@ fn car_body_loads(arrays: &[PyReadonlyArrayDyn<'_, f64>]) -> PyResult<Vec<Vec<Ca
 }
 
 fn wind_loads(w: &WindIn<'_>, bridge: &Bridge) -> PyResult<WindLoads> {
+    // The hold belongs to the wind synthesis, whose names are still read by table here.
     let hold = pick(
         "wind.hold",
         &w.hold,
@@ -296,7 +292,7 @@ pub fn simulate_coupled<'py>(
         )?;
         simulate(&mut coupled, &options).map(|run| (run, build_s))
     });
-    let (run, build_s) = result.map_err(to_py_solver)?;
+    let (run, build_s) = result.map_err(to_py)?;
     let out = result_dict(py, run)?;
     // The bridge's modes and the contact tables.
     out.set_item("build_s", build_s)?;

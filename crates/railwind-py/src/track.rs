@@ -8,7 +8,7 @@ use railcore::track::{
     Band, Component, GenerateOptions, GermanSpectrum, Irregularity, Level, generate,
 };
 
-use crate::{pick, to_py};
+use crate::to_py;
 
 /// Rail deviations: `(x, left_vertical, right_vertical, left_lateral, right_lateral)`.
 type Rails<'py> = (
@@ -18,10 +18,6 @@ type Rails<'py> = (
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
 );
-
-fn level(name: &str) -> PyResult<Level> {
-    pick("level", name, &[("low", Level::Low), ("high", Level::High)])
-}
 
 /// Seeded irregularities over `[x_start, x_end]` (m) sampled every `dx` (m).
 #[pyfunction]
@@ -38,13 +34,15 @@ pub fn track_irregularities<'py>(
     dx: Option<f64>,
     period: f64,
 ) -> PyResult<Rails<'py>> {
-    let mut o = GenerateOptions::new(x_start, x_end, seed);
-    o.spectrum = GermanSpectrum::new(self::level(level)?);
-    o.band = Band {
+    let level: Level = level.parse().map_err(to_py)?;
+    let mut o = GenerateOptions::new(x_start, x_end, seed).with_band(Band {
         lambda_min,
         lambda_max,
-    };
-    o.dx = dx.unwrap_or(lambda_min / 16.0);
+    });
+    o.spectrum = GermanSpectrum::new(level);
+    if let Some(dx) = dx {
+        o.dx = dx;
+    }
     o.period = period;
     let irr = py.detach(|| generate(&o)).map_err(to_py)?;
     let [lv, rv, ll, rl] = irr.samples().clone();
@@ -67,17 +65,8 @@ pub fn track_psd<'py>(
     omega: PyReadonlyArray1<'py, f64>,
     level: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let c = pick(
-        "component",
-        component,
-        &[
-            ("vertical", Component::Vertical),
-            ("alignment", Component::Alignment),
-            ("cross_level", Component::CrossLevel),
-            ("gauge", Component::Gauge),
-        ],
-    )?;
-    let s = GermanSpectrum::new(self::level(level)?);
+    let c: Component = component.parse().map_err(to_py)?;
+    let s = GermanSpectrum::new(level.parse().map_err(to_py)?);
     let omega = omega.as_slice()?;
     let out: Vec<f64> = py.detach(|| omega.iter().map(|&w| s.psd(c, w)).collect());
     Ok(out.into_pyarray(py))
@@ -86,8 +75,6 @@ pub fn track_psd<'py>(
 /// Evaluates tabulated deviations at `at` (m): `(left_vertical, right_vertical,
 /// left_lateral, right_lateral)` and their x-derivatives, eight arrays; zero outside.
 #[pyfunction]
-#[allow(clippy::too_many_arguments)]
-#[allow(clippy::type_complexity)]
 pub fn track_evaluate<'py>(
     py: Python<'py>,
     x: PyReadonlyArray1<'py, f64>,
@@ -106,26 +93,9 @@ pub fn track_evaluate<'py>(
     ];
     let at = at.as_slice()?;
     let cols = py
-        .detach(|| -> railcore::Result<Vec<Vec<f64>>> {
+        .detach(|| {
             let [x, lv, rv, ll, rl] = arrays;
-            let irr = Irregularity::from_samples(x, lv, rv, ll, rl)?;
-            let mut cols: Vec<Vec<f64>> = (0..8).map(|_| Vec::with_capacity(at.len())).collect();
-            for &xq in at {
-                let (l, r) = (irr.at(xq, true), irr.at(xq, false));
-                for (c, v) in cols.iter_mut().zip([
-                    l.vertical,
-                    r.vertical,
-                    l.lateral,
-                    r.lateral,
-                    l.d_vertical,
-                    r.d_vertical,
-                    l.d_lateral,
-                    r.d_lateral,
-                ]) {
-                    c.push(v);
-                }
-            }
-            Ok(cols)
+            Irregularity::from_samples(x, lv, rv, ll, rl)?.evaluate(at)
         })
         .map_err(to_py)?;
     Ok(cols.into_iter().map(|c| c.into_pyarray(py)).collect())

@@ -8,7 +8,7 @@ use std::collections::HashMap;
 
 use railcore::vehicle::{Body, DofSet, SupportKind, Vehicle, VehicleParams, modes_of};
 
-use crate::{pick, to_py};
+use crate::to_py;
 
 /// `(M, C, K, gravity load, DOF names)` of a car.
 type Matrices<'py> = (
@@ -99,20 +99,10 @@ pub fn vehicle_modes<'py>(
 ) -> PyResult<ModeTable<'py>> {
     let p = params(values)?;
     let set = dof_set(dofs)?;
-    let kind = pick(
-        "support",
-        support,
-        &[
-            ("free", SupportKind::Free),
-            ("rigid", SupportKind::Rigid),
-            ("hertz", SupportKind::Hertz),
-        ],
-    )?;
-    let bodies: Vec<(String, Body)> = Body::ALL.iter().map(|b| (b.name(), *b)).collect();
-    let table: Vec<(&str, Body)> = bodies.iter().map(|(n, b)| (n.as_str(), *b)).collect();
+    let kind: SupportKind = support.parse().map_err(to_py)?;
     let held = hold
         .iter()
-        .map(|name| pick("body", name, &table))
+        .map(|name| name.parse::<Body>().map_err(to_py))
         .collect::<PyResult<Vec<Body>>>()?;
     let (v, modes) = py
         .detach(|| modes_of(&p, set, kind, &held))
