@@ -9,7 +9,7 @@ is wall time over simulated time, for the integration alone and for the whole ca
     pip install ".[bench]" && python benches/coupled_run.py [--repeat 3] [--set key=value ...]
 
 For scale: a published real-time railway multibody code needs a real-time factor of 0.26 for a
-full vehicle with linear Kalker creep (issue 5). The wheel that `pip install` builds uses the
+full vehicle with linear Kalker creep. The wheel that `pip install` builds uses the
 ``ci`` profile in CI (release with debug assertions); a plain ``maturin build --release`` is a
 little faster.
 """

@@ -13,7 +13,8 @@ import railwind
 import railwind.wind as w
 from railwind import simulation
 from railwind.cli import app
-from railwind.simulation import car_body_loads
+from railwind.simulation import car_body_loads, wind_loads
+from railwind.simulation.inputs import vehicle_params
 from railwind.vehicle import VehicleParams
 
 SHORT = {
@@ -225,7 +226,7 @@ def test_a_pitch_moment_from_the_loads_shifts_weight_between_the_bogies(monkeypa
         zero = np.zeros(round(duration / dt_w) + 1)
         return [zero, zero, zero, np.full_like(zero, moment), zero]
 
-    monkeypatch.setattr(simulation, "car_body_loads", constant_pitch)
+    monkeypatch.setattr(wind_loads, "car_body_loads", constant_pitch)
     s = railwind.Scenario.default().with_values(
         {
             **SHORT,
@@ -253,7 +254,7 @@ def test_a_wrong_number_of_car_load_arrays_is_rejected(monkeypatch):
     def four(s, flat, duration, facts=None):
         return [np.zeros(round(duration / s.wind.dt_w) + 1)] * 4
 
-    monkeypatch.setattr(simulation, "car_body_loads", four)
+    monkeypatch.setattr(wind_loads, "car_body_loads", four)
     s = railwind.Scenario.default().with_values({**SHORT, "wind.bridge_loads": False})
     with pytest.raises(railwind.ConfigError, match=r"car_loads: expected 3 arrays .* got 4"):
         railwind.simulate(s)
@@ -408,7 +409,7 @@ def test_runs_that_differ_in_the_interval_share_their_turbulence():
     # A common synthesis period makes Δt_w = 0.1 s the same lines and phases as 0.05 s, cut
     # at its Nyquist frequency: the discretization study compares one turbulence record.
     s = railwind.Scenario.default()
-    flat = simulation._vehicle(s).flat()
+    flat = vehicle_params(s).flat()
     period = simulation.load_period(7.3)
     assert period == 8.0
     spectra = {}

@@ -115,9 +115,9 @@ def integer(
     name: str,
     value: object,
     *,
-    ge: int | None = None,
-    lt: int | None = None,
-    le: int | None = None,
+    ge: float | None = None,
+    lt: float | None = None,
+    le: float | None = None,
     source: str = "",
 ) -> int:
     """``value`` as an int, if it is a Python or numpy integer within the bounds given.
@@ -153,7 +153,10 @@ def flag(name: str, value: object) -> bool:
 
 def pair(name: str, value: object, parts: tuple[str, str] = ("0", "1")) -> tuple[object, object]:
     """``value`` as a pair, whose parts the caller checks as ``name[0]``, ``name[1]``."""
+    a: object
+    b: object
     try:
+        # any object may come in: one that is not a pair is named below
         a, b = value  # type: ignore[misc]
     except (TypeError, ValueError):
         raise ConfigError(f"{name} must be a pair ({', '.join(parts)}), got {value!r}") from None
@@ -234,13 +237,3 @@ def like_scenario(name: str, value: object, key: str) -> float | int:
         ge = bounds.ge if bounds.gt is None else math.floor(bounds.gt) + 1
         return integer(name, value, ge=ge, lt=bounds.lt, le=bounds.le, source=source)
     return _in_range(name, _real(name, value), value, bounds, source)
-
-
-def native(call, *args, **kwargs):
-    """Calls the Rust core, turning its ``ValueError`` into :class:`ConfigError`."""
-    try:
-        return call(*args, **kwargs)
-    except ConfigError:
-        raise
-    except ValueError as error:
-        raise ConfigError(str(error)) from None

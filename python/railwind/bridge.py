@@ -14,7 +14,8 @@ scenario's ``bridge`` section also holds take its ranges (:data:`SCENARIO_FIELDS
 >>> f1 = b.modes().frequency_hz[0]          # ≈ 5.27 Hz, vertical bending
 >>> r = railwind.bridge.moving_load_response(b, loads=[1.7e5], speed=60.0, dt=1e-3,
 ...                                          duration=1.0)
->>> r["midspan_vertical_disp"].min()        # m, downward negative
+>>> print(f"{r['midspan_vertical_disp'].min():.2e}")   # m, downward negative
+-3.51e-04
 
 Units: SI throughout (m, s, kg, N, Pa); frequencies in Hz. Axes: x along the track, y to
 the left, z up; the loaded track's centre is ``track_offset`` to the left of the girder axis.
@@ -37,7 +38,6 @@ from railwind._checks import (
     finite_array,
     integer,
     like_scenario,
-    native,
     non_negative,
     number,
     pair,
@@ -225,7 +225,7 @@ class Bridge:
     def modes(self) -> Modes:
         """Natural frequencies, types and mass-normalized shapes (generalized eigen-solve of
         the FE model of one span, modes up to ``cutoff_hz``, replicated over the spans)."""
-        d = native(_railcore.bridge_modes, self.resolved())
+        d = _railcore.bridge_modes(self.resolved())
         return Modes(
             frequency_hz=d["frequency_hz"],
             kind=list(d["kind"]),
@@ -238,15 +238,14 @@ class Bridge:
 
     def deck_nodes(self) -> NDArray[np.float64]:
         """Distinct deck-node positions along the line, m (where wind loads are applied)."""
-        return native(_railcore.bridge_modes, self.resolved())["deck_nodes"]
+        return _railcore.bridge_modes(self.resolved())["deck_nodes"]
 
     def wind_modal_forces(
         self, drag: ArrayLike, lift: ArrayLike, moment: ArrayLike
     ) -> NDArray[np.float64]:
         """Modal forces of wind loads per unit length at the deck nodes: drag (N/m, +y), lift
         (N/m, +z), moment (N·m/m about +x), lumped over each node's tributary length."""
-        return native(
-            _railcore.bridge_wind_modal_forces,
+        return _railcore.bridge_wind_modal_forces(
             self.resolved(),
             finite_array("drag", drag),
             finite_array("lift", lift),
@@ -317,8 +316,7 @@ def moving_load_response(
             raise ConfigError(f"axle_offsets has shape {offsets.shape}, loads {p.shape}")
     run = _run_settings(speed, x0, span)
     n_steps = _steps(dt, duration)
-    return native(
-        _railcore.moving_load_response,
+    return _railcore.moving_load_response(
         _bridge(bridge).resolved(),
         offsets.ravel(),
         p.ravel(),
@@ -358,8 +356,7 @@ def moving_sprung_mass_response(
     """
     run = _run_settings(speed, x0, span)
     n_steps = _steps(dt, duration)
-    return native(
-        _railcore.sprung_mass_response,
+    return _railcore.sprung_mass_response(
         _bridge(bridge).resolved(),
         positive("mass", mass),
         positive("stiffness", stiffness),

@@ -35,11 +35,13 @@ class _OneLineErrors(TyperGroup):
     wrong type, a missing argument) and a railwind error exit with 2; any other exception with
     1, and ``RAILWIND_TRACEBACK=1`` shows its traceback instead."""
 
-    def main(self, *args: Any, standalone_mode: bool = True, **kwargs: Any) -> Any:
-        if not standalone_mode:
-            return super().main(*args, standalone_mode=False, **kwargs)
+    def main(self, *args: Any, **kwargs: Any) -> Any:
+        standalone = kwargs.pop("standalone_mode", True)
+        kwargs["standalone_mode"] = False  # the errors are caught here, not by click
+        if not standalone:
+            return super().main(*args, **kwargs)
         try:
-            code = super().main(*args, standalone_mode=False, **kwargs)
+            code = super().main(*args, **kwargs)
         except NoArgsIsHelpError as error:
             error.show()  # the help text itself, as ``railwind`` alone asks for it
             sys.exit(error.exit_code)

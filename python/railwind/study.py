@@ -37,12 +37,12 @@ import signal
 import tempfile
 import threading
 import traceback
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Generator, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
 from dataclasses import asdict, dataclass, field
 from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeGuard
 
 from railwind import _checks, _pool
 from railwind.errors import ConfigError
@@ -227,7 +227,7 @@ def _execute(
     workers: int,
     scheduler: str | None,
     stop: threading.Event,
-) -> Iterator[CaseResult]:
+) -> Generator[CaseResult]:
     """The results of ``cases`` as they finish, until they are all done or ``stop`` is set
     and the running ones are done."""
     if not cases:
@@ -488,7 +488,7 @@ def aggregate(results: Sequence[CaseResult]) -> list[dict[str, Any]]:
             row["ds"] = row["wind.dt_w"] * row["run.speed"]  # discrete length interval, m
         for name in physics_of(summaries[0]):
             xs = [s.get(name) for s in summaries]
-            if all(_number(x) for x in xs):
+            if _numbers(xs):
                 row[f"{name}.mean"] = float(np.mean(xs))
                 row[f"{name}.std"] = float(np.std(xs, ddof=1)) if len(xs) > 1 else 0.0
                 row[f"{name}.ci95"] = confidence_halfwidth(xs)
@@ -512,6 +512,11 @@ def aggregate(results: Sequence[CaseResult]) -> list[dict[str, Any]]:
 
 def _number(x: Any) -> bool:
     return isinstance(x, int | float) and not isinstance(x, bool)
+
+
+def _numbers(xs: list[Any]) -> TypeGuard[list[float]]:
+    """Whether every value is a number (none null or missing)."""
+    return all(_number(x) for x in xs)
 
 
 def _paired_errors(noscf: dict[int, dict], scf: dict[int, dict], name: str) -> list[float]:

@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore, budget
-from railwind._checks import choice, finite_array, like_scenario, native, number, positive
+from railwind._checks import choice, finite_array, like_scenario, number, positive
 from railwind.errors import ConfigError
 
 LEVELS = ("low", "high")
@@ -52,8 +52,7 @@ class Irregularity:
         """Deviations and x-derivatives at ``x`` (m): keys ``left_vertical``, … and
         ``d_left_vertical``, … (piecewise-cubic interpolation; zero outside the table)."""
         xq = finite_array("x", x)
-        cols = native(
-            _railcore.track_evaluate,
+        cols = _railcore.track_evaluate(
             self.x,
             self.left_vertical,
             self.right_vertical,
@@ -104,11 +103,10 @@ def irregularities(
         )
     period = None if period is None else positive("period", period)
     _check_cost(x1 - x0, band, band[0] / 16 if dx is None else float(dx), period)
-    x = native(
-        _railcore.track_irregularities,
+    x = _railcore.track_irregularities(
         x0,
         x1,
-        like_scenario("seed", seed, "run.seed"),
+        int(like_scenario("seed", seed, "run.seed")),  # an integer field: an int
         level=level,
         lambda_min=band[0],
         lambda_max=band[1],
@@ -162,7 +160,8 @@ def read_csv(path: str | Path) -> Irregularity:
     cols = [np.ascontiguousarray(data[:, i]) for i in range(5)]
     try:
         # railcore validates: finite values, strictly increasing x (names the column).
-        native(_railcore.track_evaluate, *cols, np.zeros(1))
+        x, left_v, right_v, left_l, right_l = cols
+        _railcore.track_evaluate(x, left_v, right_v, left_l, right_l, np.zeros(1))
     except ConfigError as error:
         raise ConfigError(f"irregularity file {str(path)!r}: {error}") from None
     return Irregularity(*cols)
@@ -175,4 +174,4 @@ def psd(component: str, omega: ArrayLike, *, level: str = "low") -> NDArray[np.f
     choice("component", component, COMPONENTS)
     choice("level", level, LEVELS)
     w = finite_array("omega", omega, non_negative=True)
-    return native(_railcore.track_psd, component, w.ravel(), level).reshape(w.shape)
+    return _railcore.track_psd(component, w.ravel(), level).reshape(w.shape)

@@ -32,7 +32,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from railwind import _railcore
-from railwind._checks import choice, integer, like_scenario, native, pair, positive
+from railwind._checks import choice, integer, like_scenario, pair, positive
 from railwind.errors import ConfigError
 
 SUPPORTS = ("rigid", "hertz", "free")
@@ -325,8 +325,8 @@ def modes(
     ``params`` defaults to :meth:`VehicleParams.crh3`.
     """
     choice("support", support, SUPPORTS)
-    freqs, names, shapes, energy, dof_names = native(
-        _railcore.vehicle_modes, _params(params), _dofs(dofs), support, _hold(hold)
+    freqs, names, shapes, energy, dof_names = _railcore.vehicle_modes(
+        _params(params), _dofs(dofs), support, _hold(hold)
     )
     groups = ("carbody", "bogies", "wheelsets")
     return [
@@ -346,7 +346,7 @@ def matrices(params: VehicleParams | None = None, *, dofs: int = 42) -> dict[str
     """The car's constant matrices: ``"M"``, ``"C"``, ``"K"`` (n × n; kg, N·s/m, N/m with
     rotations in rad), the gravity load ``"gravity"`` (n, N) and the DOF names ``"dofs"``.
     The yaw dampers and bump stops are nonlinear and not in ``C``, ``K``."""
-    M, C, K, gravity, dof_names = native(_railcore.vehicle_matrices, _params(params), _dofs(dofs))
+    M, C, K, gravity, dof_names = _railcore.vehicle_matrices(_params(params), _dofs(dofs))
     return {"M": M, "C": C, "K": K, "gravity": gravity, "dofs": tuple(dof_names)}
 
 
@@ -377,9 +377,15 @@ class TrackMode:
         } | self.energy
 
 
+#: The approach track of the on-track models: the car stands with its leading wheelset at
+#: ``ON_TRACK_X_START`` (m) before a one-span default bridge, wholly off the bridge.
+ON_TRACK_BRIDGE: dict[str, Any] = {"spans": 1}
+ON_TRACK_X_START = -100.0
+
+
 def _on_track_args(
     params: VehicleParams | None, dofs: int, profiles: str, friction: float
-) -> tuple[dict[str, float], int, tuple, tuple, dict[str, float]]:
+) -> tuple[dict[str, float], int, tuple, tuple, dict[str, float], dict[str, Any], float]:
     from railwind.contact import Profile
 
     pairs = {"s1002_uic60": ("s1002", "uic60"), "lma_60n": ("lma", "rail_60n")}
@@ -390,7 +396,8 @@ def _on_track_args(
         "friction": like_scenario("friction", friction, "track.friction"),
         "r0": flat["wheelset.radius"],
     }
-    return flat, _dofs(dofs), wheel._native(), rail._native(), contact
+    wheel_data, rail_data = wheel._native(), rail._native()
+    return flat, _dofs(dofs), wheel_data, rail_data, contact, ON_TRACK_BRIDGE, ON_TRACK_X_START
 
 
 def modes_on_track(
@@ -412,7 +419,7 @@ def modes_on_track(
     """
     speed = like_scenario("speed", speed, "run.speed")
     args = _on_track_args(params, dofs, profiles, friction)
-    freq, natural, zeta, names, energy = native(_railcore.modes_on_track, *args, speed)
+    freq, natural, zeta, names, energy = _railcore.modes_on_track(*args, speed)
     groups = ("carbody", "bogies", "wheelsets")
     return [
         TrackMode(
@@ -447,8 +454,7 @@ def linear_critical_speed(
     if high <= low:
         raise ConfigError(f"speeds = {speeds!r} m/s must be increasing")
     args = _on_track_args(params, dofs, profiles, friction)
-    found = native(
-        _railcore.linear_critical_speed_on_track,
+    found = _railcore.linear_critical_speed_on_track(
         *args,
         low,
         high,

@@ -12,7 +12,7 @@ range of the scenario's ``track.friction``.
 from __future__ import annotations
 
 from railwind import _railcore
-from railwind._checks import choice, integer, like_scenario, native, non_negative, number, positive
+from railwind._checks import choice, integer, like_scenario, non_negative, number, positive
 
 #: Steel, physics §14.1 [literature, unchecked].
 E_STEEL = 2.06e11
@@ -45,8 +45,7 @@ def hertz(N: float, A: float, B: float, *, E: float = E_STEEL, nu: float = NU_ST
     ``approach`` (normal approach δ, m); both bodies have Young's modulus ``E`` (Pa) and
     Poisson's ratio ``nu``.
     """
-    a, b, p0, approach = native(
-        _railcore.hertz,
+    a, b, p0, approach = _railcore.hertz(
         non_negative("N", N),
         positive("A", A),
         positive("B", B),
@@ -58,8 +57,7 @@ def hertz(N: float, A: float, B: float, *, E: float = E_STEEL, nu: float = NU_ST
 
 def kalker_coefficients(a_over_b: float, nu: float) -> tuple[float, float, float]:
     """Kalker's (C11, C22, C23) for ``0.1 <= a_over_b <= 10`` and ``0 <= nu <= 0.5``."""
-    return native(
-        _railcore.kalker_coefficients,
+    return _railcore.kalker_coefficients(
         number("a_over_b", a_over_b),
         number("nu", nu),
     )
@@ -87,8 +85,7 @@ def creep_forces(
     ``mu`` in (0, 1]. Returns ``fx``, ``fy`` (N, on the wheel) and ``mz`` (N·m).
     """
     choice("law", law, LAWS)
-    fx, fy, mz = native(
-        _railcore.creep_forces,
+    fx, fy, mz = _railcore.creep_forces(
         positive("a", a),
         positive("b", b),
         non_negative("N", N),

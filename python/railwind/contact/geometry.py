@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import finite_array, like_scenario, native, number, positive
+from railwind._checks import finite_array, like_scenario, number, positive
 from railwind.contact.conicity import equivalent_conicity
 from railwind.contact.profiles import Profile
 from railwind.errors import ConfigError
@@ -72,8 +72,7 @@ def geometry(
     ys = finite_array("y", y)
     if roll is not None:
         roll = number("roll", roll)
-    out = native(
-        _railcore.geometry_sweep,
+    out = _railcore.geometry_sweep(
         wheel._native(),
         right._native(),
         rail._native(),

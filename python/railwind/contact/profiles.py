@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from railwind import _railcore
-from railwind._checks import choice, finite_array, flag, native, number, positive
+from railwind._checks import choice, finite_array, flag, number, positive
 from railwind.errors import ConfigError
 
 KINDS = ("wheel", "rail")
@@ -79,8 +79,7 @@ class Profile:
         if kind is not None:
             choice("kind", kind, KINDS)
         return cls._from_native(
-            native(
-                _railcore.profile_read,
+            _railcore.profile_read(
                 str(path),
                 kind,
                 positive("scale", scale),

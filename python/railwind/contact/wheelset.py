@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from railwind import _railcore
-from railwind._checks import choice, flag, like_scenario, native, number, positive
+from railwind._checks import choice, flag, like_scenario, number, positive
 from railwind.contact.creep import (
     E_STEEL,
     LAWS,
@@ -94,14 +94,12 @@ class WheelsetContact:
         self.params = p
         self.wheel = _profile("wheel", wheel, "wheel")
         self.rail = _profile("rail", rail, "rail")
-        self._core = native(
-            _railcore.wheelset_contact_new, self.wheel._native(), self.rail._native(), p
-        )
+        self._core = _railcore.wheelset_contact_new(self.wheel._native(), self.rail._native(), p)
 
     def static_approach(self, axle_load: float) -> float:
         """Wheelset z (m, negative = down) at which the centred wheelset at rest on nominal
         rails carries ``axle_load`` (N)."""
-        return native(self._core.static_approach, positive("axle_load", axle_load))
+        return self._core.static_approach(positive("axle_load", axle_load))
 
     def evaluate(
         self,
@@ -135,7 +133,7 @@ class WheelsetContact:
         given = (y, z, roll, yaw, vy, vz, roll_rate, yaw_rate, spin_perturbation)
         state = [number(name, v) for name, v in zip(STATE, given, strict=True)]
         state.append(number("speed", speed))  # the core names a negative one
-        out = native(self._core.evaluate, state, _rails(rails))
+        out = self._core.evaluate(state, _rails(rails))
         for side in ("left", "right"):
             wheel = out[side]
             for key in ("normal", "fx", "fy", "mz"):

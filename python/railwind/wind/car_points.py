@@ -12,12 +12,13 @@ the wind at such points.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from railwind._checks import finite_array, integer, number
 from railwind.errors import ConfigError
 from railwind.wind.coherence import running_coherence
-from railwind.wind.spectra import flow_value
+from railwind.wind.flow import Flow
+from railwind.wind.spectra import DEFAULT_DECAY, flow_value
 
 
 def load_points(count: int, L: float) -> NDArray[np.float64]:
@@ -29,14 +30,30 @@ def load_points(count: int, L: float) -> NDArray[np.float64]:
 
 
 def discrete_scf(
-    component: str, n, *, points: int, U: float, V: float, z: float, L: float = 25.0, **flow
+    component: str,
+    n: ArrayLike,
+    *,
+    points: int,
+    U: float,
+    V: float,
+    z: float,
+    L: float = 25.0,
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    form: str = "cospectrum",
+    fit: str = "cospectrum",
+    model: str | None = None,
 ) -> NDArray[np.float64]:
     """``(1/N²) Σ_ij Coh_M(n, |x_i − x_j|)`` for N = ``points`` segment centres: the SCF that N
-    discrete load points realise (→ J² of eq 16 as N → ∞). ``flow``: terrain, C, form."""
+    discrete load points realise (→ J² of eq 16 as N → ∞). ``form``, ``fit``: the coherence,
+    as in :func:`railwind.wind.coherence.running_coherence`."""
     x = load_points(points, L)
     gaps = np.abs(x[:, None] - x[None, :])
     n_arr = np.atleast_1d(finite_array("n", n, non_negative=True))
-    coh = running_coherence(component, n_arr[:, None, None], gaps[None], U=U, V=V, z=z, L=L, **flow)
+    flow = Flow(U=U, V=V, z=z, terrain=terrain, C=C, model=model).keywords()
+    coh = running_coherence(
+        component, n_arr[:, None, None], gaps[None], L=L, form=form, fit=fit, **flow
+    )
     return coh.mean(axis=(1, 2))
 
 

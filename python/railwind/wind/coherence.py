@@ -35,6 +35,7 @@ from scipy.optimize import minimize_scalar
 
 from railwind._checks import choice, finite_array, integer, number, pair, positive
 from railwind.errors import ConfigError
+from railwind.wind.flow import Flow
 from railwind.wind.spectra import DEFAULT_DECAY, flow_values, running_cross_spectrum
 
 FORMS = ("cospectrum", "magnitude", "exponential", "polynomial")
@@ -96,14 +97,21 @@ def exact_coherence(
     return coh
 
 
-def _cospectrum_scf(component: str, y: NDArray[np.float64], L: float, flow: dict):
+def _cospectrum_scf(
+    component: str, y: NDArray[np.float64], L: float, flow: Flow
+) -> NDArray[np.float64]:
     """The co-spectrum SCF at ``y = nL/U``, the target of the ``fit="cospectrum"`` fits."""
     from railwind.wind.scf import scf  # scf.py builds on this module
 
-    return scf(component, y * flow["U"] / L, L=L, form="cospectrum", **flow)
+    return scf(component, y * flow.U / L, L=L, form="cospectrum", **flow.keywords())
 
 
-def _fit_settings(fit: str, dx_ref: float | None, x_range, y_range) -> None:
+def _fit_settings(
+    fit: str,
+    dx_ref: float | None,
+    x_range: tuple[float, float] | None,
+    y_range: tuple[float, float] | None,
+) -> None:
     choice("fit", fit, FITS)
     if fit == "cospectrum" and (dx_ref is not None or x_range is not None):
         raise ConfigError(
@@ -127,9 +135,12 @@ def _fit_range(name: str, value: tuple[float, float] | None) -> tuple[float, flo
     return low, high
 
 
-def _flow(U, V, z, C, L) -> dict[str, float]:
-    """The flow and the car length, in the ranges of the scenario."""
-    return dict(zip("UVzCL", flow_values(U=U, V=V, z=z, C=C, L=L), strict=True))
+def _flow(
+    U: float, V: float, z: float, C: float, L: float, terrain: str, model: str | None
+) -> tuple[Flow, float]:
+    """The flow and the car length (m), in the ranges of the scenario."""
+    U, V, z, C, L = flow_values(U=U, V=V, z=z, C=C, L=L)
+    return Flow(U=U, V=V, z=z, terrain=terrain, C=C, model=model), L
 
 
 def fit_alpha0(
@@ -157,42 +168,39 @@ def fit_alpha0(
     [0.05, 5]) at the separation ``dx_ref`` (default L/2; the table of §6.2).
     """
     _fit_settings(fit, dx_ref, x_range, y_range)
+    x_range, y_range = _fit_range("x_range", x_range), _fit_range("y_range", y_range)
+    points = integer("points", points, ge=2)
+    flow, L = _flow(U, V, z, C, L, terrain, model)
     return _fit_alpha0(
         component,
+        flow,
         fit=fit,
+        L=L,
         dx_ref=None if dx_ref is None else float(dx_ref),
-        x_range=_fit_range("x_range", x_range),
-        y_range=_fit_range("y_range", y_range),
-        points=integer("points", points, ge=2),
-        terrain=terrain,
-        model=model,
-        **_flow(U, V, z, C, L),
+        x_range=x_range,
+        y_range=y_range,
+        points=points,
     )
 
 
 @lru_cache(maxsize=256)
 def _fit_alpha0(
     component: str,
+    flow: Flow,
     *,
-    U: float,
-    V: float,
-    z: float,
     fit: str,
     L: float,
     dx_ref: float | None,
     x_range: tuple[float, float] | None,
     y_range: tuple[float, float] | None,
     points: int,
-    terrain: str,
-    C: float,
-    model: str | None,
 ) -> float:
     """:func:`fit_alpha0` on checked arguments, cached (the same flow is fitted once)."""
-    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     if fit == "magnitude":
         dx_ref = positive("dx_ref", L / 2 if dx_ref is None else dx_ref)
         x = np.linspace(*(x_range or (0.05, 5.0)), points)
-        coh = exact_coherence(component, x * U / dx_ref, [dx_ref], part="magnitude", **flow)
+        n = x * flow.U / dx_ref
+        coh = exact_coherence(component, n, [dx_ref], part="magnitude", **flow.keywords())
         log_coh = np.log(np.clip(coh[:, 0], 1e-300, None))
         return float(-(x @ log_coh) / (x @ x))
     from railwind.wind.scf import scf_exponential  # scf.py builds on this module
@@ -277,43 +285,40 @@ def fit_polynomial(
     """
     _fit_settings(fit, dx_ref, None, None)
     degree = integer("degree", degree, ge=0)
+    x_max = positive("x_max", x_max)
+    points = integer("points", points, ge=degree + 1)
+    flow, L = _flow(U, V, z, C, L, terrain, model)
     return _fit_polynomial(
         component,
-        x_max=positive("x_max", x_max),
+        flow,
+        L=L,
+        points=points,
+        x_max=x_max,
         fit=fit,
         dx_ref=None if dx_ref is None else float(dx_ref),
         degree=degree,
-        points=integer("points", points, ge=degree + 1),
-        terrain=terrain,
-        model=model,
-        **_flow(U, V, z, C, L),
     )
 
 
 @lru_cache(maxsize=256)
 def _fit_polynomial(
     component: str,
+    flow: Flow,
     *,
-    U: float,
-    V: float,
-    z: float,
     x_max: float,
     fit: str,
     L: float,
     dx_ref: float | None,
     degree: int,
     points: int,
-    terrain: str,
-    C: float,
-    model: str | None,
 ) -> PolynomialCoherence:
     """:func:`fit_polynomial` on checked arguments, cached."""
-    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     x = np.linspace(0.0, x_max, points)
     s = x / x_max
     if fit == "magnitude":
         dx_ref = positive("dx_ref", L / 3 if dx_ref is None else dx_ref)
-        target = exact_coherence(component, x * U / dx_ref, [dx_ref], part="magnitude", **flow)
+        n = x * flow.U / dx_ref
+        target = exact_coherence(component, n, [dx_ref], part="magnitude", **flow.keywords())
         target = target[:, 0]
         b = np.polynomial.polynomial.polyfit(s, target, degree)
         to_coherence = np.ones(degree + 1)
@@ -359,7 +364,8 @@ def running_coherence(
     """
     check_form(form, FORMS)
     choice("fit", fit, FITS)
-    U, V, z, C, L = _flow(U, V, z, C, L).values()
+    flow, L = _flow(U, V, z, C, L, terrain, model)
+    U = flow.U
     n_arr = finite_array("n", n, non_negative=True)
     dx_arr = np.abs(finite_array("dx", dx))
     try:
@@ -368,21 +374,23 @@ def running_coherence(
         raise ConfigError(
             f"n and dx cannot be broadcast: shapes {n_arr.shape} and {dx_arr.shape}"
         ) from None
-    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
     if form in PARTS:
         n_u, n_i = np.unique(n_b, return_inverse=True)
         d_u, d_i = np.unique(dx_b, return_inverse=True)
-        grid = exact_coherence(component, n_u, d_u, part=form, **flow)
+        grid = exact_coherence(component, n_u, d_u, part=form, **flow.keywords())
         return grid[n_i.reshape(n_b.shape), d_i.reshape(n_b.shape)]
     x = n_b * dx_b / U
-    fitting = dict(fit=fit, L=L, dx_ref=dx_ref, **flow)
     if form == "exponential":
-        a0 = alpha0 if alpha0 is not None else fit_alpha0(component, **fitting)
+        a0 = alpha0
+        if a0 is None:
+            a0 = fit_alpha0(component, fit=fit, L=L, dx_ref=dx_ref, **flow.keywords())
         return np.exp(-positive("alpha0", a0) * x)
     top = (
         x_max
         if x_max is not None
         else float(np.max(n_b, initial=0.0)) * max(L, float(np.max(dx_b, initial=0.0))) / U
     )
-    poly = fit_polynomial(component, x_max=positive("x_max", top), **fitting)
+    poly = fit_polynomial(
+        component, x_max=positive("x_max", top), fit=fit, L=L, dx_ref=dx_ref, **flow.keywords()
+    )
     return poly(x)

@@ -79,11 +79,23 @@ def deck_wind_loads(
     """
     deck = DeckAerodynamics() if deck is None else _deck(deck)
     dt_w = flow_value("dt_w", dt_w)
-    common = dict(U=U, z=z, dt=dt_w, duration=duration, terrain=terrain, C=C)
-    u = synthesize_field(x, component="u", seed=seed, **common)
-    w = synthesize_field(x, component="w", seed=derive_seed(seed, "deck", "w"), **common)
+    seeds = {"u": seed, "w": derive_seed(seed, "deck", "w")}
+    u, w = (
+        synthesize_field(
+            x,
+            U=U,
+            z=z,
+            component=c,
+            dt=dt_w,
+            duration=duration,
+            seed=seeds[c],
+            terrain=terrain,
+            C=C,
+        )
+        for c in ("u", "w")
+    )
     loads = deck_loads(u, w, U=U, deck=deck)
-    return {"time": dt_w * np.arange(u.shape[1]), "u": u, "w": w, **loads}
+    return {"time": dt_w * np.arange(u.shape[1], dtype=np.float64), "u": u, "w": w, **loads}
 
 
 def deck_loads(

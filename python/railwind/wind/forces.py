@@ -14,6 +14,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from railwind._checks import choice, finite_array, flag
 from railwind.errors import ConfigError
+from railwind.wind.flow import Flow
 from railwind.wind.scf import scf as spanwise_correlation
 from railwind.wind.spectra import DEFAULT_DECAY, flow_value, running_spectrum
 
@@ -110,7 +111,7 @@ def car_force_spectra(
     decay = {"u": flow_value("C", C), "w": flow_value("C_w", C if C_w is None else C_w)}
     parts = {}
     for comp in ("u", "w"):
-        flow = dict(U=U, V=V, z=z, terrain=terrain, C=decay[comp])
+        flow = Flow(U=U, V=V, z=z, terrain=terrain, C=decay[comp]).keywords()
         parts[f"S_{comp}M"] = running_spectrum(comp, n_arr, **flow)
         parts[f"J_{comp}2"] = (
             spanwise_correlation(comp, n_arr, L=car.length, form=form, fit=fit, **flow)

@@ -90,7 +90,7 @@ class CarSampling:
     @property
     def x(self) -> NDArray[np.float64]:
         """The load points' positions from the car's centre, m (+ forward)."""
-        return self.offsets * self.unit
+        return self.offsets.astype(np.float64) * self.unit
 
     @classmethod
     def plan(
@@ -157,9 +157,21 @@ class LineField:
         x = finite_array("x", x).ravel()
         if x.size == 0 or np.any(np.diff(x) <= 0):
             raise ConfigError("the line field's nodes must be sorted and distinct")
-        common = dict(U=U, z=z, dt=dt, duration=duration, terrain=terrain, C=C, method="markov")
-        u = synthesize_field(x, component="u", seed=derive_seed(seed, "line", "u"), **common)
-        w = synthesize_field(x, component="w", seed=derive_seed(seed, "line", "w"), **common)
+        u, w = (
+            synthesize_field(
+                x,
+                U=U,
+                z=z,
+                component=c,
+                dt=dt,
+                duration=duration,
+                seed=derive_seed(seed, "line", c),
+                terrain=terrain,
+                C=C,
+                method="markov",
+            )
+            for c in ("u", "w")
+        )
         return cls(x, u, w, float(dt))
 
 

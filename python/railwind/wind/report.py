@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 from railwind.errors import ConfigError
 from railwind.output import replaced_file
 from railwind.wind.coherence import check_form, fit_alpha0, fit_polynomial, running_coherence
+from railwind.wind.flow import Flow
 from railwind.wind.forces import CarAerodynamics, car_force_spectra
 from railwind.wind.scf import SCF_FORMS, scf
 from railwind.wind.spectra import (
@@ -70,8 +71,8 @@ class WindCase:
             raise ConfigError(f"form: {error}") from None
 
     @property
-    def flow(self) -> dict:
-        return {"U": self.U, "V": self.V, "z": self.z, "terrain": self.terrain, "C": self.C}
+    def flow(self) -> Flow:
+        return Flow(U=self.U, V=self.V, z=self.z, terrain=self.terrain, C=self.C)
 
 
 @dataclass
@@ -109,9 +110,9 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
     n = np.geomspace(0.005, 30.0, 160) if n is None else np.asarray(n, dtype=np.float64)
     report = WindReport(case)
     report.add("n", n, "Hz")
-    ground = {"U": case.U, "z": case.z, "terrain": case.terrain}
     for comp in ("u", "w"):
-        report.add(f"S_{comp}", ground_spectrum(comp, n, **ground), "m2/s3")
+        ground = ground_spectrum(comp, n, U=case.U, z=case.z, terrain=case.terrain)
+        report.add(f"S_{comp}", ground, "m2/s3")
     car = CarAerodynamics(length=case.L)
     with_scf = car_force_spectra(
         n, U=case.U, V=case.V, z=case.z, car=car, terrain=case.terrain, C=case.C, form=case.form
@@ -124,7 +125,7 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
     for comp in ("u", "w"):
         report.add(f"J_{comp}2", with_scf[f"J_{comp}2"], "1")
         for form in COMPARED_SCFS:
-            j2 = scf(comp, n, L=case.L, form=form, **case.flow)
+            j2 = scf(comp, n, L=case.L, form=form, **case.flow.keywords())
             report.add(f"J_{comp}2_{form}", j2, "1")
     for name, unit in (("side", "N2/Hz"), ("lift", "N2/Hz"), ("roll", "N2m2/Hz")):
         report.add(f"S_{name}_scf", with_scf[name], unit)
@@ -133,10 +134,10 @@ def analyse(case: WindCase, n: NDArray[np.float64] | None = None) -> WindReport:
     report.scalars["V_r"] = case.V / case.U
     for comp in ("u", "w"):
         for fit, suffix in (("cospectrum", ""), ("magnitude", "_magnitude")):
-            a0 = fit_alpha0(comp, fit=fit, L=case.L, **case.flow)
-            poly = fit_polynomial(
-                comp, x_max=float(n.max()) * case.L / case.U, fit=fit, L=case.L, **case.flow
-            )
+            flow = case.flow.keywords()
+            a0 = fit_alpha0(comp, fit=fit, L=case.L, **flow)
+            x_max = float(n.max()) * case.L / case.U
+            poly = fit_polynomial(comp, x_max=x_max, fit=fit, L=case.L, **flow)
             report.scalars[f"alpha0_{comp}{suffix}"] = a0
             report.scalars[f"polynomial_max_error_{comp}{suffix}"] = poly.max_error
     return report
@@ -151,6 +152,6 @@ def coherence_curves(case: WindCase, x: NDArray[np.float64]) -> dict[str, NDArra
     for comp in ("u", "w"):
         for form in COMPARED_COHERENCES:
             curves[f"{comp}_{form}"] = running_coherence(
-                comp, n, dx, form=form, L=case.L, x_max=float(x.max()), **case.flow
+                comp, n, dx, form=form, L=case.L, x_max=float(x.max()), **case.flow.keywords()
             )
     return curves

@@ -26,6 +26,7 @@ from railwind.wind.coherence import (
     fit_alpha0,
     fit_polynomial,
 )
+from railwind.wind.flow import Flow
 from railwind.wind.spectra import DEFAULT_DECAY, flow_values
 
 SCF_FORMS = (*FORMS, "ground")
@@ -93,17 +94,20 @@ def scf(
     n_arr = finite_array("n", n, non_negative=True)
     if nodes is not None:
         nodes = integer("nodes", nodes, ge=1)
-    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C, model=model)
+    flow = Flow(U=U, V=V, z=z, terrain=terrain, C=C, model=model).keywords()
     if form == "ground":
         return scf_exponential(C * n_arr * L / U)
-    fitting = dict(fit=fit, L=L, dx_ref=dx_ref, **flow)
     if form == "exponential":
-        a0 = alpha0 if alpha0 is not None else fit_alpha0(component, **fitting)
+        a0 = alpha0
+        if a0 is None:
+            a0 = fit_alpha0(component, fit=fit, L=L, dx_ref=dx_ref, **flow)
         return scf_exponential(positive("alpha0", a0) * n_arr * L / U)
     if form == "polynomial":
         y = n_arr * L / U
         top = x_max if x_max is not None else float(np.max(y, initial=0.0))
-        poly = fit_polynomial(component, x_max=positive("x_max", top), **fitting)
+        poly = fit_polynomial(
+            component, x_max=positive("x_max", top), fit=fit, L=L, dx_ref=dx_ref, **flow
+        )
         if np.any(y > poly.x_max * (1 + 1e-9)):
             poly(y)  # raises, naming the range
         return scf_polynomial(poly.coefficients, y)

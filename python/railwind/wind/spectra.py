@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from railwind import _railcore
-from railwind._checks import choice, finite_array, integer, like_scenario, native, positive
+from railwind._checks import choice, finite_array, integer, like_scenario, positive
 from railwind._parallel import threads
 
 COMPONENTS = ("u", "w")
@@ -79,7 +79,7 @@ def mean_wind(U10: float, z: float, *, terrain: str = "B") -> float:
 def friction_velocity(U: float, z: float, *, terrain: str = "B") -> float:
     """Friction velocity ``u* = 0.4 U / ln(z/z0)`` in m/s, for mean speed ``U`` at height ``z``."""
     z0 = terrain_parameters(terrain).z0
-    return native(_railcore.friction_velocity, flow_value("U", U), flow_value("z", z), z0)
+    return _railcore.friction_velocity(flow_value("U", U), flow_value("z", z), z0)
 
 
 def _frequencies(n: ArrayLike) -> tuple[NDArray[np.float64], tuple[int, ...]]:
@@ -110,8 +110,7 @@ def ground_spectrum(
     model = _model(component, model)
     flat, shape = _frequencies(n)
     z0 = terrain_parameters(terrain).z0
-    out = native(
-        _railcore.ground_spectrum,
+    out = _railcore.ground_spectrum(
         component,
         flat,
         flow_value("U", U),
@@ -128,9 +127,7 @@ def ground_variance(
     """Analytic variance of the ground spectrum (m²/s²): 6u*² for Simiu, 1.5u*² for Panofsky."""
     model = _model(component, model)
     z0 = terrain_parameters(terrain).z0
-    return native(
-        _railcore.ground_variance, component, flow_value("U", U), flow_value("z", z), z0, model
-    )
+    return _railcore.ground_variance(component, flow_value("U", U), flow_value("z", z), z0, model)
 
 
 def running_spectrum(
@@ -157,8 +154,7 @@ def running_spectrum(
     model = _model(component, model)
     flat, shape = _frequencies(n)
     z0 = terrain_parameters(terrain).z0
-    out = native(
-        _railcore.running_spectrum,
+    out = _railcore.running_spectrum(
         component,
         flat,
         flow_value("U", U),
@@ -196,8 +192,7 @@ def running_cross_spectrum(
     flat, _ = _frequencies(n)
     sep = finite_array("dx", dx).ravel()
     z0 = terrain_parameters(terrain).z0
-    return native(
-        _railcore.running_cross_spectrum,
+    return _railcore.running_cross_spectrum(
         component,
         flat,
         sep,

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass
+from typing import Any, Literal, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -26,12 +27,12 @@ from railwind._checks import (
     finite_array,
     flag,
     integer,
-    native,
     positive,
 )
 from railwind._checks import seed as seed_value
 from railwind._parallel import threads
 from railwind.errors import ConfigError
+from railwind.wind.flow import Flow
 from railwind.wind.scf import scf as spanwise_correlation
 from railwind.wind.spectra import (
     DEFAULT_DECAY,
@@ -65,7 +66,7 @@ class SynthesisGrid:
     @classmethod
     def of(cls, dt: float, duration: float) -> SynthesisGrid:
         dt, duration = positive("dt", dt), positive("duration", duration)
-        n_steps, fft_len, df, n_lines = native(_railcore.synthesis_grid, dt, duration)
+        n_steps, fft_len, df, n_lines = _railcore.synthesis_grid(dt, duration)
         return cls(dt, n_steps, fft_len, df, n_lines)
 
     @classmethod
@@ -93,12 +94,12 @@ class SynthesisGrid:
     @property
     def frequencies(self) -> NDArray[np.float64]:
         """The synthesized lines, Hz."""
-        return self.df * np.arange(1, self.n_lines + 1)
+        return self.df * np.arange(1, self.n_lines + 1, dtype=np.float64)
 
     @property
     def time(self) -> NDArray[np.float64]:
         """Sample times, s."""
-        return self.dt * np.arange(self.n_steps)
+        return self.dt * np.arange(self.n_steps, dtype=np.float64)
 
 
 def synthesize(
@@ -115,8 +116,7 @@ def synthesize(
     if s_arr.ndim != 1 or n_arr.shape != s_arr.shape:
         raise ConfigError(f"n and psd must have the same length, got {n_arr.size} and {s_arr.size}")
     grid = SynthesisGrid.with_lines(dt, duration)
-    return native(
-        _railcore.synthesize,
+    return _railcore.synthesize(
         n_arr,
         s_arr,
         grid.dt,
@@ -142,6 +142,66 @@ def _psd_table(n: ArrayLike, psd: ArrayLike) -> tuple[NDArray[np.float64], NDArr
     return n_arr, s_arr.ravel() if s_arr.ndim <= 1 else s_arr
 
 
+@overload
+def synthesize_field(
+    x: ArrayLike,
+    *,
+    U: float,
+    z: float,
+    component: str = "u",
+    dt: float,
+    duration: float,
+    seed: int,
+    terrain: str = "B",
+    model: str | None = None,
+    C: float = DEFAULT_DECAY,
+    method: str = "auto",
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: Literal[False] = False,
+) -> NDArray[np.float64]: ...
+
+
+@overload
+def synthesize_field(
+    x: ArrayLike,
+    *,
+    U: float,
+    z: float,
+    component: str = "u",
+    dt: float,
+    duration: float,
+    seed: int,
+    terrain: str = "B",
+    model: str | None = None,
+    C: float = DEFAULT_DECAY,
+    method: str = "auto",
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: Literal[True],
+) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
+
+
+@overload
+def synthesize_field(
+    x: ArrayLike,
+    *,
+    U: float,
+    z: float,
+    component: str = "u",
+    dt: float,
+    duration: float,
+    seed: int,
+    terrain: str = "B",
+    model: str | None = None,
+    C: float = DEFAULT_DECAY,
+    method: str = "auto",
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: bool,
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict[str, Any]]: ...
+
+
 def synthesize_field(
     x: ArrayLike,
     *,
@@ -158,7 +218,7 @@ def synthesize_field(
     indexing: str = "single",
     coarse_frequencies: int = 64,
     report: bool = False,
-) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict]:
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict[str, Any]]:
     """Fixed-point turbulence ``component`` (m/s) at the points ``x`` (m) along a line.
 
     Ground spectrum of ``model`` at height ``z`` over ``terrain``; Davenport coherence
@@ -182,8 +242,7 @@ def synthesize_field(
         0, grid.n_lines + 2, 1.0 / (x_arr.size if indexing == "double" else 1)
     )
     psd = ground_spectrum(component, lines, U=U, z=z, terrain=terrain, model=model)
-    values, info = native(
-        _railcore.synthesize_field,
+    values, info = _railcore.synthesize_field(
         x_arr,
         lines,
         psd[None, :],
@@ -199,6 +258,54 @@ def synthesize_field(
     return (values, info) if report else values
 
 
+@overload
+def synthesize_points(
+    n: ArrayLike,
+    psd: ArrayLike,
+    *,
+    coherence_n: ArrayLike,
+    coherence: ArrayLike,
+    dt: float,
+    duration: float,
+    seed: int,
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: Literal[False] = False,
+) -> NDArray[np.float64]: ...
+
+
+@overload
+def synthesize_points(
+    n: ArrayLike,
+    psd: ArrayLike,
+    *,
+    coherence_n: ArrayLike,
+    coherence: ArrayLike,
+    dt: float,
+    duration: float,
+    seed: int,
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: Literal[True],
+) -> tuple[NDArray[np.float64], dict[str, Any]]: ...
+
+
+@overload
+def synthesize_points(
+    n: ArrayLike,
+    psd: ArrayLike,
+    *,
+    coherence_n: ArrayLike,
+    coherence: ArrayLike,
+    dt: float,
+    duration: float,
+    seed: int,
+    indexing: str = "single",
+    coarse_frequencies: int = 64,
+    report: bool,
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict[str, Any]]: ...
+
+
 def synthesize_points(
     n: ArrayLike,
     psd: ArrayLike,
@@ -211,7 +318,7 @@ def synthesize_points(
     indexing: str = "single",
     coarse_frequencies: int = 64,
     report: bool = False,
-) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict]:
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], dict[str, Any]]:
     """Correlated processes at ``P`` points with a general real coherence (§8.3–§8.4).
 
     ``psd``: one-sided PSDs tabulated at ``n`` (Hz), shape ``(len(n),)`` (shared) or
@@ -238,8 +345,7 @@ def synthesize_points(
     grid.check_memory(c_arr.shape[1])
     # The points' positions only order the Markov path; the dense path keeps them as given.
     x = np.arange(c_arr.shape[1], dtype=np.float64)
-    values, info = native(
-        _railcore.synthesize_field,
+    values, info = _railcore.synthesize_field(
         x,
         n_arr,
         s_arr,
@@ -302,7 +408,7 @@ def hold(
         raise ConfigError("samples must hold at least one value")
     dt_w, dt = flow_value("dt_w", dt_w), positive("dt", dt)
     count = round(arr.size * dt_w / dt) if steps is None else integer("steps", steps, ge=1)
-    return native(_railcore.hold, arr, dt_w, dt, count, mode)
+    return _railcore.hold(arr, dt_w, dt, count, mode)
 
 
 def on_lines(spectrum, lines: NDArray[np.float64], points: int = 240) -> NDArray[np.float64]:
@@ -350,16 +456,19 @@ def car_load_processes(
     lines = grid.frequencies
     out = {"time": grid.time, "n": lines}
     for comp in ("u", "w"):
-        flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
+        flow = Flow(U=U, V=V, z=z, terrain=terrain, C=C)
 
-        def target(n, comp=comp, flow=flow):
-            s = running_spectrum(comp, n, **flow)
-            return s * spanwise_correlation(comp, n, L=L, form=form, fit=fit, **flow) if scf else s
+        def target(
+            n: NDArray[np.float64], comp: str = comp, flow: Flow = flow
+        ) -> NDArray[np.float64]:
+            s = running_spectrum(comp, n, **flow.keywords())
+            if not scf:
+                return s
+            return s * spanwise_correlation(comp, n, L=L, form=form, fit=fit, **flow.keywords())
 
         psd = on_lines(target, lines, grid_points)
         out[f"psd_{comp}"] = psd
-        out[comp] = native(
-            _railcore.synthesize,
+        out[comp] = _railcore.synthesize(
             lines,
             psd,
             grid.dt,

@@ -22,12 +22,16 @@ spectrum. For the same reason car 0 of a train of two or more is not the single 
 
 from __future__ import annotations
 
+from typing import Any, TypedDict
+
 import numpy as np
 from numpy.typing import NDArray
 
 from railwind._checks import choice, finite_array, integer, like_scenario
+from railwind.errors import ConfigError
 from railwind.wind.car_loads import car_wind_loads, moment_arm, quasi_steady_loads
-from railwind.wind.coherence import running_coherence
+from railwind.wind.coherence import DEFAULT_CAR_LENGTH, running_coherence
+from railwind.wind.flow import Flow
 from railwind.wind.forces import AXES, CarAerodynamics, check_car
 from railwind.wind.spectra import DEFAULT_DECAY, flow_value
 from railwind.wind.synthesis import (
@@ -41,11 +45,27 @@ from railwind.wind.synthesis import (
 POINTS_PER_PERIOD = 8
 
 
+class CommonLoadArguments(TypedDict):
+    """The arguments that the loads of one car and of a train share."""
+
+    U: float
+    V: float
+    z: float
+    dt_w: float
+    duration: float
+    seed: int
+    scf: bool
+    form: str
+    fit: str
+    terrain: str
+    C: float
+
+
 def car_centres(cars: int, spacing: float) -> NDArray[np.float64]:
     """Positions (m, + forward) of the centres of ``cars`` cars ``spacing`` (m) apart, car 0
     leading at 0. Both take the ranges of the scenario's ``vehicle.cars`` (1 to 8: the dense
     factor per frequency is cheap far beyond) and ``vehicle.car_spacing``."""
-    cars = like_scenario("cars", cars, "vehicle.cars")
+    cars = int(like_scenario("cars", cars, "vehicle.cars"))  # an integer field: already an int
     spacing = like_scenario("spacing", spacing, "vehicle.car_spacing")
     return -spacing * np.arange(cars, dtype=np.float64)
 
@@ -55,20 +75,33 @@ def train_coherence(
     n: NDArray[np.float64],
     x: NDArray[np.float64],
     *,
+    U: float,
+    V: float | None = None,
+    z: float | None = None,
     form: str = "cospectrum",
-    **flow,
+    fit: str = "cospectrum",
+    L: float = DEFAULT_CAR_LENGTH,
+    terrain: str = "B",
+    C: float = DEFAULT_DECAY,
+    model: str | None = None,
 ) -> NDArray[np.float64]:
     """``Coh_M(n, |x_i − x_j|)`` between the cars at ``x`` (m), shape ``(len(n), P, P)``; the
     diagonal is exactly 1 (the field requires it; ``Coh_wM`` tends to it only as Δ → 0).
     ``form`` as in :func:`railwind.wind.scf.scf`: ``"ground"``, the SCF of a car that sees the
-    fixed-point field, takes the ground Davenport coherence between the cars too."""
+    fixed-point field, takes the ground Davenport coherence between the cars too, and needs
+    only ``U`` and ``C``; the other forms need ``V`` and ``z``."""
     n = finite_array("n", n, non_negative=True).ravel()
     x = finite_array("x", x).ravel()
     gaps = np.abs(x[:, None] - x[None, :])
     if form == "ground":
-        U, C = flow_value("U", flow["U"]), flow_value("C", flow.get("C", DEFAULT_DECAY))
+        U, C = flow_value("U", U), flow_value("C", C)
         return np.exp(-C * n[:, None, None] * gaps[None] / U)
-    coh = running_coherence(component, n[:, None, None], gaps[None], form=form, **flow)
+    if V is None or z is None:
+        raise ConfigError(f"form {form!r} needs the speed V and the height z")
+    flow = Flow(U=U, V=V, z=z, terrain=terrain, C=C, model=model).keywords()
+    coh = running_coherence(
+        component, n[:, None, None], gaps[None], form=form, fit=fit, L=L, **flow
+    )
     coh[:, np.arange(x.size), np.arange(x.size)] = 1.0
     return coh
 
@@ -90,7 +123,7 @@ def train_load_processes(
     terrain: str = "B",
     C: float = DEFAULT_DECAY,
     coherence_frequencies: int = 40,
-) -> dict:
+) -> dict[str, Any]:
     """The span-averaged turbulence ũ, w̃ (m/s) on each car, shape ``(cars, n_steps)``, sampled
     at ``dt_w`` (s); also ``time`` (s), ``x`` (car centres, m), the per-car targets ``n`` (Hz),
     ``psd_u``, ``psd_w`` (m²/s³, as in :func:`car_load_processes`) and, for two cars or more,
@@ -104,12 +137,22 @@ def train_load_processes(
     """
     x = car_centres(cars, spacing)
     coherence_frequencies = integer("coherence_frequencies", coherence_frequencies, ge=2)
-    flow = dict(U=U, V=V, z=z, terrain=terrain, C=C)
     # The single-car processes give the per-car targets, and are the answer for one car.
     single = car_load_processes(
-        **flow, dt_w=dt_w, duration=duration, seed=seed, scf=scf, L=L, form=form, fit=fit
+        U=U,
+        V=V,
+        z=z,
+        terrain=terrain,
+        C=C,
+        dt_w=dt_w,
+        duration=duration,
+        seed=seed,
+        scf=scf,
+        L=L,
+        form=form,
+        fit=fit,
     )
-    out = {"time": single["time"], "x": x, "n": single["n"]}
+    out: dict[str, Any] = {"time": single["time"], "x": x, "n": single["n"]}
     out |= {k: single[k] for k in ("psd_u", "psd_w")}
     if x.size == 1:
         return out | {"u": single["u"][None, :], "w": single["w"][None, :]}
@@ -123,10 +166,13 @@ def train_load_processes(
     )
     # the factor's node lines are geometric: their spacing at the top must not exceed step
     nodes = max(64, int(np.log(lines.size) / np.log1p(step / lines[-1])) + 2)
-    out["report"] = {}
+    reports: dict[str, dict[str, Any]] = {}
+    out["report"] = reports
     for comp in ("u", "w"):
-        coh = train_coherence(comp, coh_n, x, L=L, form=form, fit=fit, **flow)
-        out[comp], out["report"][comp] = synthesize_points(
+        coh = train_coherence(
+            comp, coh_n, x, U=U, V=V, z=z, L=L, form=form, fit=fit, terrain=terrain, C=C
+        )
+        out[comp], reports[comp] = synthesize_points(
             single["n"],
             single[f"psd_{comp}"],
             coherence_n=coh_n,
@@ -159,7 +205,7 @@ def train_wind_loads(
     C: float = DEFAULT_DECAY,
     reference_height: float = 0.0,
     cg_height: float = 0.0,
-) -> dict:
+) -> dict[str, Any]:
     """Side force (N, + leeward), lift (N, + up) and rolling moment about the car-body CG
     (N·m, + overturning to leeward) on each car of the train, shape ``(cars, n_steps)``,
     sampled every ``dt_w`` (s); also ``time``, ``x`` (car centres, m), the processes ``u``,
@@ -171,8 +217,19 @@ def train_wind_loads(
     """
     choice("axes", axes, AXES)
     car = CarAerodynamics() if car is None else check_car(car)
-    common = dict(U=U, V=V, z=z, dt_w=dt_w, duration=duration, seed=seed, scf=scf)
-    common |= dict(form=form, fit=fit, terrain=terrain, C=C)
+    common = CommonLoadArguments(
+        U=U,
+        V=V,
+        z=z,
+        dt_w=dt_w,
+        duration=duration,
+        seed=seed,
+        scf=scf,
+        form=form,
+        fit=fit,
+        terrain=terrain,
+        C=C,
+    )
     x = car_centres(cars, spacing)
     if x.size == 1:
         one = car_wind_loads(

@@ -1,0 +1,183 @@
+"""The wind loads of one run, as the core's arguments: the car-body loads (the SCF model of one
+car or a train, or the cars' samples of the line field) and the deck loads, every
+``wind.dt_w`` over one load period (:func:`load_period`), with the facts of their synthesis
+for the summary (``wind_synthesis``, ``wind_field``).
+
+Signs: the loads are given in track axes (x forward, y left = leeward, z up); the wind blows
+along +y, so an overturning moment to leeward is −M_x and a nose-up pitch −M_y.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from railwind.bridge import Bridge
+from railwind.errors import RailwindWarning
+from railwind.scenario import Scenario
+from railwind.wind.car_loads import car_wind_loads
+from railwind.wind.deck_loads import deck_loads, deck_wind_loads
+from railwind.wind.forces import CarAerodynamics
+from railwind.wind.line_field import field_car_loads, sample_line_field
+from railwind.wind.synthesis import SynthesisGrid
+from railwind.wind.train_loads import CommonLoadArguments, train_wind_loads
+
+#: Share of a coherence matrix's eigenvalue mass that the synthesis may clip (a matrix that is
+#: not positive definite) before the run warns; the paper's trains clip none.
+CLIPPED_WARNING = 0.01
+
+
+class CarLoadArguments(CommonLoadArguments):
+    """The arguments of the loads of one car or of a train, as a run gives them."""
+
+    car: CarAerodynamics
+    axes: str
+    reference_height: float
+    cg_height: float
+
+
+def wind_kwargs(
+    s: Scenario,
+    bridge: Bridge,
+    flat: dict[str, float],
+    duration: float,
+    x_start: float,
+    facts: dict[str, Any],
+) -> dict[str, Any]:
+    """The core's wind arguments: car loads (and deck loads) every ``wind.dt_w`` over the load
+    period. With ``car_load_model = "field"`` the cars and the deck sample one line field and
+    ``facts`` receives its sampling (spacing, points, nodes)."""
+    w = s.wind
+    period = load_period(duration + w.dt_w)
+    out: dict[str, Any] = {"wind_dt": w.dt_w, "wind_hold": w.hold}
+    deck_x = bridge.deck_nodes() if w.bridge_loads else None
+    if w.car_load_model == "field":
+        samples = sample_line_field(
+            U=w.U,
+            V=s.run.speed,
+            z=w.z,
+            dt_w=w.dt_w,
+            duration=period,
+            seed=s.run.seed,
+            x_start=x_start,
+            L=w.car.length,
+            cars=s.vehicle.cars,
+            car_spacing=s.vehicle.car_spacing,
+            deck_x=deck_x,
+            spacing=w.field_spacing,
+            scf=w.scf,
+            terrain=w.terrain,
+            C=w.decay,
+        )
+        cars = field_car_loads(
+            samples,
+            U=w.U,
+            car=w.car,
+            axes=w.axes,
+            reference_height=w.moment_reference_height,
+            cg_height=flat["carbody.cg_height"],
+        )
+        # Track axes: wind along +y, so overturning to leeward is −M_x; a nose-up pitch is −M_y.
+        signs = {"side": 1.0, "lift": 1.0, "roll": -1.0, "pitch": -1.0, "yaw": 1.0}
+        rows = [np.array([sign * car[name] for car in cars]) for name, sign in signs.items()]
+        out["car_loads"] = [np.ascontiguousarray(r[0] if len(cars) == 1 else r) for r in rows]
+        deck = deck_loads(samples.deck_u, samples.deck_w, U=w.U) if deck_x is not None else None
+        facts["wind_field"] = {
+            "spacing_m": samples.sampling.spacing,
+            "points": int(samples.sampling.offsets.size),
+            "nodes": samples.nodes,
+        }
+    else:
+        out["car_loads"] = car_body_loads(s, flat, period, facts)
+        deck = None
+        if deck_x is not None:
+            deck = deck_wind_loads(
+                deck_x,
+                U=w.U,
+                z=w.z,
+                dt_w=w.dt_w,
+                duration=period,
+                seed=s.run.seed,
+                terrain=w.terrain,
+                C=w.decay,
+            )
+    if deck is not None:
+        # windward edge up (nose-up) is a negative rotation about +x in track axes
+        out["deck_loads"] = [
+            np.ascontiguousarray(deck["drag"].T),
+            np.ascontiguousarray(deck["lift"].T),
+            np.ascontiguousarray(-deck["moment"].T),
+        ]
+    return out
+
+
+def car_body_loads(
+    s: Scenario, flat: dict[str, float], duration: float, facts: dict[str, Any] | None = None
+) -> list[NDArray[np.float64]]:
+    """The wind loads of ``car_load_model = "scf"`` on the car body about its CG in track axes
+    (x forward, y left = leeward, z up), one sample every ``wind.dt_w`` (s) over ``duration``
+    (s): ``[side (N), lift (N), roll (N·m)]``. One car: each array has shape ``(samples,)``; a
+    train (``vehicle.cars ≥ 2``): ``(cars, samples)``, car 0 leading, from
+    :func:`railwind.wind.train_loads.train_wind_loads`, whose synthesis report ``facts``
+    receives (see :func:`synthesis_facts`)."""
+    w = s.wind
+    common = CarLoadArguments(
+        U=w.U,
+        V=s.run.speed,
+        z=w.z,
+        dt_w=w.dt_w,
+        duration=duration,
+        seed=s.run.seed,
+        car=w.car,
+        axes=w.axes,
+        terrain=w.terrain,
+        C=w.decay,
+        scf=w.scf,
+        form=w.scf_form,
+        fit=w.scf_fit,
+        reference_height=w.moment_reference_height,
+        cg_height=flat["carbody.cg_height"],
+    )
+    # Track axes: wind along +y, so overturning to leeward is −M_x.
+    if s.vehicle.cars > 1:
+        train = train_wind_loads(**common, cars=s.vehicle.cars, spacing=s.vehicle.car_spacing)
+        if facts is not None:
+            facts |= synthesis_facts(train["report"])
+        return [np.ascontiguousarray(x) for x in (train["side"], train["lift"], -train["roll"])]
+    car = car_wind_loads(**common)
+    return [car["side"], car["lift"], -car["roll"]]
+
+
+def synthesis_facts(report: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """The ``wind_synthesis`` facts of a train's synthesis report (per component: the
+    frequencies factored, the eigen fallbacks, the largest clipped share), with a
+    :class:`~railwind.errors.RailwindWarning` when a share exceeds :data:`CLIPPED_WARNING`."""
+    facts = {
+        comp: {k: r[k] for k in ("frequencies_factored", "eigen_fallbacks", "max_clipped")}
+        for comp, r in report.items()
+    }
+    for comp, r in facts.items():
+        if r["max_clipped"] > CLIPPED_WARNING:
+            warnings.warn(
+                f"the train's {comp} synthesis clipped up to {r['max_clipped']:.1%} of a coherence "
+                f"matrix's eigenvalues at {r['eigen_fallbacks']} of {r['frequencies_factored']} "
+                "frequencies (not positive definite): the cars' cross-correlation is approximate",
+                RailwindWarning,
+                stacklevel=3,
+            )
+    return {"wind_synthesis": facts}
+
+
+def load_period(duration: float) -> float:
+    """The length (s) over which a run's wind loads are synthesized: the smallest even,
+    7-smooth whole number of seconds ≥ ``duration`` (the FFT-length rule of the synthesis
+    grid, applied to whole seconds). It is then also the FFT period of every Δt_w that
+    divides 1 s (0.01, 0.02, 0.05, 0.1, 0.2 s …), so runs that differ only in Δt_w share
+    their frequency lines (Δn = 1/period) and phases: the coarser interval only cuts the
+    lines above its Nyquist frequency, and the discretization study compares the same
+    turbulence."""
+    return float(SynthesisGrid.of(1.0, math.ceil(duration)).fft_len)
