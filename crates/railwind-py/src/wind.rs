@@ -10,10 +10,11 @@ use railcore::wind::Component;
 use railcore::wind::moving::{MovingFrame, Quadrature};
 use railcore::wind::spectra::{GroundSpectrum, SpectrumModel};
 use railcore::wind::synthesis::{
-    FieldCoherence, FieldOptions, Hold, Sampling, TabulatedPsd, synthesize_field as field,
+    Factorization, FieldCoherence, FieldOptions, Hold, Indexing, Sampling, TabulatedPsd,
+    synthesize_field as field,
 };
 
-use crate::{pick, to_py};
+use crate::to_py;
 
 /// Frequencies and the complex cross-spectra (separations × frequencies).
 type CrossSpectra<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<Complex64>>);
@@ -192,11 +193,7 @@ pub fn hold<'py>(
     n_out: usize,
     mode: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let mode = pick(
-        "hold mode",
-        mode,
-        &[("zero_order", Hold::ZeroOrder), ("linear", Hold::Linear)],
-    )?;
+    let mode: Hold = mode.parse().map_err(to_py)?;
     let samples = samples.as_slice()?;
     let out = py
         .detach(|| railcore::wind::synthesis::hold(samples, dt_w, h, n_out, mode))
@@ -226,21 +223,8 @@ pub fn synthesize_field<'py>(
     threads: usize,
     coarse_frequencies: usize,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, pyo3::types::PyDict>)> {
-    use railcore::wind::synthesis::{Factorization, Indexing};
-    let factorization = pick(
-        "factorization",
-        factorization,
-        &[
-            ("auto", Factorization::Auto),
-            ("markov", Factorization::Markov),
-            ("dense", Factorization::Dense),
-        ],
-    )?;
-    let indexing = pick(
-        "indexing",
-        indexing,
-        &[("single", Indexing::Single), ("double", Indexing::Double)],
-    )?;
+    let factorization: Factorization = factorization.parse().map_err(to_py)?;
+    let indexing: Indexing = indexing.parse().map_err(to_py)?;
     let coherence = match (decay, coherence_n, coherence) {
         (Some(decay), None, None) => FieldCoherence::Davenport { decay },
         (None, Some(freqs), Some(matrices)) => FieldCoherence::Tabulated {

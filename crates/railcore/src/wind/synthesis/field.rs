@@ -9,7 +9,7 @@ use super::fft::check_output;
 use super::markov::{self, single_index_markov};
 use super::setup::{build_setup, validate_field};
 use super::{Sampling, TabulatedPsd};
-use crate::error::Result;
+use crate::error::{Error, Result};
 
 /// Coherence between the points of a field.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,6 +34,22 @@ pub enum Factorization {
     Dense,
 }
 
+impl std::str::FromStr for Factorization {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "auto" => Ok(Self::Auto),
+            "markov" => Ok(Self::Markov),
+            "dense" => Ok(Self::Dense),
+            _ => Err(Error::UnknownName {
+                kind: "factorization",
+                value: s.to_string(),
+                expected: "\"auto\", \"markov\", \"dense\"",
+            }),
+        }
+    }
+}
+
 /// Frequency indexing of the multi-point SRM.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Indexing {
@@ -45,6 +61,21 @@ pub enum Indexing {
     /// for the one-sided S in Hz. Computed with one inverse FFT of length `P·M` per point
     /// (spacing `Δn/P`, period `P·T0`), of which the first `n_steps` samples are kept.
     Double,
+}
+
+impl std::str::FromStr for Indexing {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "single" => Ok(Self::Single),
+            "double" => Ok(Self::Double),
+            _ => Err(Error::UnknownName {
+                kind: "indexing",
+                value: s.to_string(),
+                expected: "\"single\", \"double\"",
+            }),
+        }
+    }
 }
 
 /// Options of [`synthesize_field`].
@@ -156,4 +187,31 @@ pub fn synthesize_field(
         n_steps: sampling.n_steps,
         report,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn methods_and_indexings_parse_by_name_and_a_bad_name_lists_the_valid_ones() {
+        let methods = [
+            ("auto", Factorization::Auto),
+            ("markov", Factorization::Markov),
+            ("dense", Factorization::Dense),
+        ];
+        for (name, method) in methods {
+            assert_eq!(name.parse::<Factorization>().unwrap(), method);
+        }
+        for (name, indexing) in [("single", Indexing::Single), ("double", Indexing::Double)] {
+            assert_eq!(name.parse::<Indexing>().unwrap(), indexing);
+        }
+        let message = "Dense".parse::<Factorization>().unwrap_err().to_string();
+        assert!(
+            message.contains("\"auto\", \"markov\", \"dense\""),
+            "{message}"
+        );
+        let message = "triple".parse::<Indexing>().unwrap_err().to_string();
+        assert!(message.contains("\"single\", \"double\""), "{message}");
+    }
 }

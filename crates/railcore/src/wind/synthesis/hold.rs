@@ -15,6 +15,21 @@ pub enum Hold {
     Linear,
 }
 
+impl std::str::FromStr for Hold {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "zero_order" => Ok(Self::ZeroOrder),
+            "linear" => Ok(Self::Linear),
+            _ => Err(Error::UnknownName {
+                kind: "hold mode",
+                value: s.to_string(),
+                expected: "\"zero_order\", \"linear\"",
+            }),
+        }
+    }
+}
+
 /// Resamples `samples` (given at `t_j = j·dt_w`, s) onto `t_i = i·h`, `i = 0..n_out`.
 /// `dt_w` must be an integer multiple of `h` (within 1e-9 relative), else
 /// `InvalidArgument` naming `dt_w`. Past the last sample the last value is held.
@@ -57,4 +72,17 @@ pub fn hold(samples: &[f64], dt_w: f64, h: f64, n_out: usize, mode: Hold) -> Res
         })
         .collect();
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hold_modes_parse_by_name_and_a_bad_name_lists_the_valid_ones() {
+        assert_eq!("zero_order".parse::<Hold>().unwrap(), Hold::ZeroOrder);
+        assert_eq!("linear".parse::<Hold>().unwrap(), Hold::Linear);
+        let message = "cubic".parse::<Hold>().unwrap_err().to_string();
+        assert!(message.contains("\"zero_order\", \"linear\""), "{message}");
+    }
 }
