@@ -7,7 +7,7 @@ use crate::error::{Result, all_finite};
 use crate::memory;
 use crate::solver::generalized_alpha::StepState;
 
-use super::coupled::dot;
+use super::track_contact::dot;
 use super::{CoupledSystem, WHEELSETS};
 use crate::bridge::RailRows;
 

@@ -8,6 +8,8 @@
 //! - [`wind_loads`]: the held wind loads on car and deck ([`WindLoads`]);
 //! - [`rail_pads`]: the optional rail-pad/fastener layer under each wheel ([`RailPads`]);
 //! - [`coupled`]: the system the solver advances ([`CoupledSystem`], a [`crate::solver::Model`]);
+//! - `train`: the train's linear block and its wheelsets' DOFs;
+//! - `track_contact`: each wheelset's rails and contact forces, with their tangent;
 //! - [`channels`]: the recorded time histories ([`Channels`]);
 //! - [`run`]: static equilibrium, steady rolling and the time integration ([`simulate`]).
 //!
@@ -23,6 +25,8 @@ pub mod quadratic_eigen;
 pub mod rail_pads;
 pub mod run;
 pub mod stability;
+mod track_contact;
+mod train;
 pub mod wind_loads;
 
 pub use channels::Channels;
