@@ -9,9 +9,9 @@ mod system_common;
 use railcore::bridge::Bridge;
 use railcore::contact::{RailPair, WheelsetContact, WheelsetState};
 use railcore::solver::StaticOptions;
+use railcore::solver::quadratic_eigen;
 use railcore::system::SystemParams;
 use railcore::system::modes::{TrackLinearization, linear_critical_speed, linearize_on_track};
-use railcore::system::quadratic_eigen::quadratic_eigen;
 use railcore::vehicle::{Body, Motion, Support, Vehicle, vehicle_modes};
 
 struct Parts {

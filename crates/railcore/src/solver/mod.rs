@@ -3,10 +3,12 @@
 //!
 //! Owns the equations-of-motion contract [`Model`] (`M q̈ + C q̇ + K q = f(t, q, q̇)` with
 //! constant, block-diagonal `M`, `C`, `K` and a force whose tangent is low rank), the
-//! generalized eigenproblem of the FE models ([`eigen`]), the generalized-α integrator with
-//! Newton iterations ([`generalized_alpha`]) and the nonlinear static solver ([`statics`]).
-//! Relies on [`crate::error`] and on faer (through [`eigen`] only); it knows nothing of
-//! bridges, vehicles or contact.
+//! generalized eigenproblem of the FE models ([`eigen`]), the damped quadratic eigenproblem
+//! of a linearized system ([`quadratic_eigen`](mod@quadratic_eigen)), the generalized-α
+//! integrator with Newton iterations ([`generalized_alpha`]) and the nonlinear static solver
+//! ([`statics`]). Relies on [`crate::error`] and on faer (through [`eigen`] and
+//! [`quadratic_eigen`](mod@quadratic_eigen) only); it knows nothing of bridges, vehicles or
+//! contact.
 //!
 //! # Structure that is exploited
 //!
@@ -21,9 +23,11 @@ pub mod eigen;
 pub mod factor;
 pub mod generalized_alpha;
 pub mod model;
+pub mod quadratic_eigen;
 pub mod statics;
 
 pub use eigen::{Modes, symmetric_modes};
 pub use generalized_alpha::{Options, Params, StepState, Summary, integrate};
 pub use model::{Block, LinearSystem, Matrix, Model, SparseRow, Tangent};
+pub use quadratic_eigen::{Eigenpair, quadratic_eigen};
 pub use statics::{StaticOptions, StaticSolution, static_equilibrium};

@@ -21,7 +21,6 @@ pub mod channels;
 pub mod coupled;
 pub mod modes;
 pub mod params;
-pub mod quadratic_eigen;
 pub mod rail_pads;
 pub mod run;
 pub mod stability;

@@ -8,18 +8,18 @@
 //!
 //! Owns [`TrackLinearization`], [`TrackMode`], [`linearize_on_track`] and
 //! [`linear_critical_speed`]. Relies on [`super::run::equilibrium`], the public
-//! [`crate::solver::Model`] interface of [`CoupledSystem`], [`super::quadratic_eigen`] and the
+//! [`crate::solver::Model`] interface of [`CoupledSystem`], [`quadratic_eigen`] and the
 //! kinetic-energy naming of [`crate::vehicle::modes::name_mode`].
 
 use crate::bridge::Bridge;
 use crate::contact::WheelsetContact;
 use crate::error::{Error, Result, positive};
 use crate::solver::model::{Model, Tangent};
+use crate::solver::quadratic_eigen::{Eigenpair, quadratic_eigen};
 use crate::solver::statics::StaticOptions;
 use crate::vehicle::Vehicle;
 use crate::vehicle::modes::{Energy, name_mode};
 
-use super::quadratic_eigen::{Eigenpair, quadratic_eigen};
 use super::run::{Equilibrium, equilibrium};
 use super::{CoupledSystem, SystemParams};
 
