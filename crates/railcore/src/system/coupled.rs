@@ -141,7 +141,7 @@ impl<'a> CoupledSystem<'a> {
     /// The car-body wind loads and the deck modal forces at `t`, added to `f`.
     fn add_wind(&self, t: f64, f: &mut [f64]) {
         let Some(w) = &self.wind else { return };
-        let (j0, j1, a) = w.weights(t);
+        let (j0, j1, a) = w.hold.weights(t, w.dt_w, w.samples());
         let ramp = self.params.wind_ramp;
         let fade = if t >= ramp {
             1.0

@@ -1,6 +1,7 @@
 //! Wind loads on the car body and the deck, sampled every `dt_w` and held in between
-//! (physics §9), and the reduction of nodal deck loads to modal forces. Touches
-//! [`crate::bridge`] (modal forces) and [`crate::vehicle::CarBodyLoad`] only.
+//! (physics §9, by [`Hold::weights`]), and the reduction of nodal deck loads to modal
+//! forces. Touches [`crate::bridge`] (modal forces), [`crate::vehicle::CarBodyLoad`] and
+//! the hold of [`crate::wind::synthesis`] only.
 
 use crate::bridge::Bridge;
 use crate::error::{Error, Result, all_finite, positive};
@@ -23,18 +24,6 @@ impl WindLoads {
     /// Number of samples (of the leading car's series).
     pub fn samples(&self) -> usize {
         self.car.first().map_or(0, Vec::len)
-    }
-
-    /// Weights `(j0, j1, w1)`: the held value is `(1 − w1)·s[j0] + w1·s[j1]`.
-    pub(super) fn weights(&self, t: f64) -> (usize, usize, f64) {
-        let last = self.samples() - 1;
-        let u = (t / self.dt_w).max(0.0);
-        let j = (u.floor() as usize).min(last);
-        match self.hold {
-            Hold::ZeroOrder => (j, j, 0.0),
-            Hold::Linear if j < last => (j, j + 1, u - j as f64),
-            Hold::Linear => (last, last, 0.0),
-        }
     }
 
     /// One series per car, all of the same non-zero length, deck forces to match, all
