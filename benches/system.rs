@@ -1,7 +1,9 @@
-//! Criterion bench of the coupled car–track–bridge system (`railcore::system`): the cost of
-//! one integration step of the CRH3 car on S1002/UIC60 over the bridge with irregularities
-//! (contact of four wheelsets, Newton with the low-rank tangent), at 1, 3 and 10 spans.
-//! Set-up (tables, modes, static equilibrium) happens outside the timed part. Touches only
+//! Criterion bench of the coupled car–track–bridge system (`railcore::system`): one short
+//! run of the CRH3 car on S1002/UIC60 over the bridge with irregularities, at 1, 3 and 10
+//! spans. Each timed iteration builds the coupled system and calls `simulate`: the static
+//! equilibrium with steady rolling, then 2000 steps of 1e-4 s (contact of four wheelsets,
+//! Newton with the low-rank tangent), recording every 20 steps. The contact tables, the
+//! bridge modes and the irregularity are built once, outside the timed part. Touches only
 //! the public API of railcore.
 //!
 //! Quick run: `cargo bench -p railcore --bench system -- --quick`.

@@ -1,5 +1,8 @@
-//! Small dense linear algebra on row-major slices, the one place where railcore touches faer
-//! (so a faer bump edits this file only).
+//! Small dense linear algebra on row-major slices for the dense path of the wind synthesis,
+//! which reaches faer only through this file. faer is also called directly by the two
+//! eigensolvers, [`crate::solver::eigen`] and
+//! [`crate::solver::quadratic_eigen`](mod@crate::solver::quadratic_eigen); a faer bump edits
+//! these three files.
 //!
 //! Owns the factorization of real symmetric (coherence) matrices `C ≈ L Lᵀ` with a
 //! documented fallback ([`factor_symmetric`]) and a dense product ([`matmul`]). Relies on

@@ -1,4 +1,4 @@
-//! Time-step convergence of the coupled crossing (issue 5): the RMS of the car-body lateral
+//! Time-step convergence of the coupled crossing: the RMS of the car-body lateral
 //! and vertical acceleration at the CG and of the mid-span vertical acceleration, over the
 //! window with the car on the span, agree within 2 % at Δt = 1e-4 s and 5e-5 s on a
 //! one-span crossing at 60 m/s with irregularities. Both runs sample every 1e-4 s (record

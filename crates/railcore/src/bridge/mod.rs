@@ -1,5 +1,5 @@
 //! The multi-span simply supported box-girder bridge (physics §12) and the simple vehicles
-//! that verify it and the integrator (issue 4).
+//! that verify it and the integrator.
 //!
 //! * [`girder`]: parameters with defaults and provenance.
 //! * [`fe`]: the 3-D Euler–Bernoulli FE model of one span.

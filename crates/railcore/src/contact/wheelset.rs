@@ -80,7 +80,7 @@ pub struct ContactParams {
     /// Depth of the gauge point below the rail top, m: 0.014 (EN 13848-1; the Manchester
     /// benchmark's GAUGHT). Chinese practice measures 16 mm below.
     pub gauge_depth: f64,
-    /// Tangent of the rail inclination: 1/40 (the issue; Chinese and most European lines).
+    /// Tangent of the rail inclination: 1/40 (Chinese and most European lines).
     pub inclination: f64,
     /// Flange-back distance of the wheelset, m: 1.360 (EN 13260; Manchester FBDIST).
     /// Chinese practice (LMA wheelsets) 1.353.

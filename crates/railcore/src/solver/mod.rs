@@ -1,5 +1,5 @@
 //! The implicit time integrator and the equilibrium solver that every railwind simulation
-//! trusts (physics §12; issue 4).
+//! trusts (physics §12).
 //!
 //! Owns the equations-of-motion contract [`Model`] (`M q̈ + C q̇ + K q = f(t, q, q̇)` with
 //! constant, block-diagonal `M`, `C`, `K` and a force whose tangent is low rank), the

@@ -1,8 +1,9 @@
-//! The coupled car–track–bridge system (design: `docs/coupling.md`): one car of
-//! [`crate::vehicle`] running at constant speed over the modal [`crate::bridge`], its four
-//! wheelsets meeting the two rails through [`crate::contact`], the rails following the deck
-//! with the [`crate::track`] irregularities, and wind loads on the car body and the deck held
-//! between their samples (physics §9).
+//! The coupled car–track–bridge system (design: `docs/coupling.md`): a train of identical
+//! cars of [`crate::vehicle`] (one by default, neighbours joined by couplers) running at
+//! constant speed over the modal [`crate::bridge`], the four wheelsets of every car meeting
+//! the two rails through [`crate::contact`], the rails following the deck with the
+//! [`crate::track`] irregularities (rigidly or on the optional rail-pad layer), and wind loads
+//! on the car bodies and the deck held between their samples (physics §9).
 //!
 //! - [`params`]: the settings of a coupled run ([`SystemParams`]);
 //! - [`wind_loads`]: the held wind loads on car and deck ([`WindLoads`]);

@@ -1,5 +1,5 @@
-//! Eigenmodes of the car standing on rigid track, linearized with the system's own contact
-//! (issue 5, item 4): `M s² + (C + C_t) s + (K + K_t)` at the static equilibrium with the
+//! Eigenmodes of the car standing on rigid track, linearized with the system's own contact:
+//! `M s² + (C + C_t) s + (K + K_t)` at the static equilibrium with the
 //! steady-rolling spins, where `K_t`, `C_t` are the tangent of the nonlinear forces
 //! ([`crate::solver::model::Tangent`]: contact of the four wheelsets, yaw dampers, bump
 //! stops). Creep forces depend on velocities divided by V, so the contact's share of `C_t`

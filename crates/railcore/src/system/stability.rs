@@ -1,4 +1,4 @@
-//! The nonlinear critical speed of the car on straight rigid track (issue 5): from the
+//! The nonlinear critical speed of the car on straight rigid track: from the
 //! static equilibrium on the approach track the wheelsets are kicked laterally and the full
 //! nonlinear system (contact with flange, saturated creep, yaw-damper blow-off, bump stops)
 //! runs for a few seconds; the wheelsets' lateral oscillation either decays or is sustained.
