@@ -7,7 +7,7 @@
 
 use crate::error::{Error, Result, non_negative, positive};
 
-/// Standard gravity used to turn the second-stage dead load into mass, m/s² [standard].
+/// Standard gravity used to turn the second-stage dead load into mass, m/s² \[standard\].
 pub const GRAVITY: f64 = 9.81;
 
 /// Section and material of one span (all spans are equal).
@@ -33,7 +33,7 @@ impl Default for GirderParams {
     /// The standard 32 m double-track PC box girder of physics §12:
     /// E = 3.45e10 Pa, A = 8.8889 m², I_v = 10.947, I_l = 86.216, J = 22.650 m⁴ [checked:
     /// open-source Chinese vehicle–bridge MATLAB code, physics §12]; ν = 0.2 for concrete
-    /// [literature, unchecked] so G = E/2.4; ρ = 2 500 kg/m³ [checked]; second-stage dead
+    /// [literature, unchecked] so G = E/2.4; ρ = 2 500 kg/m³ \[checked\]; second-stage dead
     /// load 120 kN/m [default, assumed: low end of the 120–140 kN/m of §12], as mass
     /// 120e3/9.81 kg/m, giving m = 34 455 kg/m and f₁ ≈ 5.08 Hz at L = 32 m (the code's
     /// 5.12 Hz needs ≈ 115 kN/m). Polar mass: ρ(I_v + I_l) for the concrete plus the dead
@@ -144,7 +144,7 @@ pub struct TrackLayout {
 impl Default for TrackLayout {
     /// Double track at 5.0 m spacing, loaded track on the left at +2.5 m [checked: same
     /// code, physics §12]; b = 0.75 m (physics §13); rail head 1.14 m (centroid → deck top,
-    /// [checked]) + 0.5 m track structure [checked] = 1.64 m above the centroid.
+    /// \[checked\]) + 0.5 m track structure \[checked\] = 1.64 m above the centroid.
     fn default() -> Self {
         Self {
             offset: 2.5,

@@ -20,7 +20,7 @@
 //! Newton iterates on `q₁`; the Jacobian is
 //! `S + Bᵀ W B`, `S = (1−αm)/(βh²) M + (1−αf)γ/(βh) C + (1−αf) K` (constant: factored once
 //! per run, block by block) and `W = (1−αf) [K_t + γ/(βh) C_t]` from the force's low-rank
-//! [`Tangent`](super::Tangent), applied with Woodbury.
+//! [`Tangent`], applied with Woodbury.
 //!
 //! The Woodbury factorization is the costly part of an iteration, so it is kept (modified
 //! Newton): for the later iterations of a step, and for up to

@@ -1,7 +1,7 @@
 //! The coupled system the solver advances ([`CoupledSystem`]): the linear matrices of a
-//! train of identical cars (assembled in [`super::train`]) and the bridge's modal block,
+//! train of identical cars (assembled in `train.rs`) and the bridge's modal block,
 //! plus the nonlinear forces — suspension nonlinearities of every car, wheel–rail contact
-//! of every wheelset against the track (in [`super::track_contact`]) and the held wind
+//! of every wheelset against the track (in `track_contact.rs`) and the held wind
 //! loads — and the static step's holds and steady rolling.
 
 use crate::bridge::{Bridge, RailRows};

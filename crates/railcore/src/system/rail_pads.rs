@@ -1,7 +1,7 @@
-//! The optional rail-pad/fastener layer of the track (issue 4, item 2; physics §12).
+//! The optional rail-pad/fastener layer of the track (physics §12).
 //!
 //! Owns [`RailPads`] (the per-wheel settings), [`DiscreteSupport`] (their derivation from a
-//! rail on discrete fasteners) and [`PadLayer`], the layer inside a coupled system: the
+//! rail on discrete fasteners) and `PadLayer`, the layer inside a coupled system: the
 //! diagonal block of the rail masses, the rail state each wheel meets, and the pad forces
 //! and their tangent between each rail mass and the deck. Relies on the bridge's rail rows
 //! that [`super::CoupledSystem`] computes at each wheel's position, on

@@ -183,9 +183,9 @@ pub const N_KEYS: usize = 44;
 
 impl VehicleParams {
     /// The CRH3 (Velaro/ICE3 platform) default set of physics §11. Provenance per value:
-    /// "[checked]" values come from Goicolea (2014), "Simplified mechanical description of
+    /// "\[checked\]" values come from Goicolea (2014), "Simplified mechanical description of
     /// AVE S-103 ICE3 Velaro E", as tabulated in DanielCanteroNTNU/TTB-2D (car 1 group);
-    /// "[assumed]" values are typical figures for a high-speed coach, to be replaced when a
+    /// "\[assumed\]" values are typical figures for a high-speed coach, to be replaced when a
     /// better source is found. `python/railwind/data/vehicles/crh3.toml` carries the same
     /// numbers with the same notes.
     pub fn crh3() -> Self {

@@ -1,5 +1,5 @@
 //! One scalar process by the spectral representation (physics §8.1, [`synthesize`]).
-//! Relies on [`super::fft`], [`super::grid`], [`super::psd`] and the seeded phases of
+//! Relies on `fft`, [`super::grid`], [`super::psd`] and the seeded phases of
 //! [`crate::rng`].
 
 use super::fft::{FftWork, check_output, plan_inverse};
