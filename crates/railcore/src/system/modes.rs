@@ -1,5 +1,5 @@
-//! Eigenmodes of the car standing on rigid track, linearized with the system's own contact
-//! (issue 5, item 4): `M s² + (C + C_t) s + (K + K_t)` at the static equilibrium with the
+//! Eigenmodes of the car standing on rigid track, linearized with the system's own contact:
+//! `M s² + (C + C_t) s + (K + K_t)` at the static equilibrium with the
 //! steady-rolling spins, where `K_t`, `C_t` are the tangent of the nonlinear forces
 //! ([`crate::solver::model::Tangent`]: contact of the four wheelsets, yaw dampers, bump
 //! stops). Creep forces depend on velocities divided by V, so the contact's share of `C_t`
@@ -9,7 +9,7 @@
 //! Owns [`TrackLinearization`], [`TrackMode`], [`linearize_on_track`] (with
 //! [`linearize_on_approach`], which builds the bridge and the contact first) and
 //! [`linear_critical_speed`]. Relies on [`super::run::equilibrium`], the public
-//! [`crate::solver::Model`] interface of [`CoupledSystem`], [`super::quadratic_eigen`] and the
+//! [`crate::solver::Model`] interface of [`CoupledSystem`], [`quadratic_eigen`] and the
 //! kinetic-energy naming of [`crate::vehicle::modes::name_mode`].
 
 use crate::bridge::{Bridge, BridgeParams};
@@ -17,11 +17,11 @@ use crate::contact::profile::Profile;
 use crate::contact::{ContactParams, WheelsetContact};
 use crate::error::{Error, Result, positive};
 use crate::solver::model::{Model, Tangent};
+use crate::solver::quadratic_eigen::{Eigenpair, quadratic_eigen};
 use crate::solver::statics::StaticOptions;
 use crate::vehicle::Vehicle;
 use crate::vehicle::modes::{Energy, name_mode};
 
-use super::quadratic_eigen::{Eigenpair, quadratic_eigen};
 use super::run::{Equilibrium, equilibrium};
 use super::{CoupledSystem, SystemParams};
 
