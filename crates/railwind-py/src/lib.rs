@@ -33,22 +33,6 @@ fn dict_value<'py, T: FromPyObjectOwned<'py>>(
     }
 }
 
-/// A name from Python mapped through a table, or a `ConfigError` listing the choices. Only
-/// the wind bindings still use it: their names (hold, factorization, indexing) belong to the
-/// wind synthesis, whose enums are to parse themselves (`FromStr`) as every other one does.
-fn pick<T: Copy>(kind: &str, name: &str, table: &[(&str, T)]) -> PyResult<T> {
-    table
-        .iter()
-        .find(|(key, _)| *key == name)
-        .map(|(_, value)| *value)
-        .ok_or_else(|| {
-            let names: Vec<&str> = table.iter().map(|(key, _)| *key).collect();
-            config_error(format!(
-                "unknown {kind} {name:?}; expected one of {names:?}"
-            ))
-        })
-}
-
 /// The export list of `railwind._railcore`: every binding, in one place.
 #[pymodule]
 mod _railcore {

@@ -25,7 +25,7 @@ use railcore::wind::synthesis::Hold;
 use crate::bridge::params as bridge_params;
 use crate::contact::{ProfileIn, import as import_profile};
 use crate::vehicle::{dof_set, params as vehicle_params};
-use crate::{config_error, dict_value, pick, to_py};
+use crate::{config_error, dict_value, to_py};
 
 fn item<'py, T: FromPyObjectOwned<'py>>(
     d: &Bound<'py, PyDict>,
@@ -174,12 +174,7 @@ fn car_body_loads(arrays: &[PyReadonlyArrayDyn<'_, f64>]) -> PyResult<Vec<Vec<Ca
 }
 
 fn wind_loads(w: &WindIn<'_>, bridge: &Bridge) -> PyResult<WindLoads> {
-    // The hold belongs to the wind synthesis, whose names are still read by table here.
-    let hold = pick(
-        "wind.hold",
-        &w.hold,
-        &[("zero_order", Hold::ZeroOrder), ("linear", Hold::Linear)],
-    )?;
+    let hold: Hold = w.hold.parse().map_err(to_py)?;
     let car = car_body_loads(&w.car)?;
     let samples = car.first().map_or(0, Vec::len);
     let deck = match &w.deck {
