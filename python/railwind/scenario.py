@@ -321,7 +321,8 @@ class TrackSection(Section):
 
 
 class SolverSection(Section):
-    """Time integration, physics §9 and the integrator of the bridge issue."""
+    """Time integration: generalized-α with a modified Newton (docs/coupling.md); its step h
+    against the wind-load interval, physics §9."""
 
     dt: Real = Field(
         1.0e-4, gt=0, description="integration step h, s [default, assumed; §9: 1e-4–5e-4]"
