@@ -31,6 +31,7 @@ pub mod contact;
 pub mod error;
 pub mod linalg;
 pub mod memory;
+pub mod params;
 pub mod rng;
 pub mod solver;
 pub mod system;

@@ -1,6 +1,7 @@
 //! Bad vehicle parameters: each is rejected with an error naming the field and its value.
 
 use railcore::Error;
+use railcore::params::Params;
 use railcore::vehicle::{DofSet, Vehicle, VehicleParams};
 
 fn rejected(key: &str, value: f64) -> Error {

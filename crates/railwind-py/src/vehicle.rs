@@ -6,6 +6,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::collections::HashMap;
 
+use railcore::params::Params;
 use railcore::vehicle::{Body, DofSet, SupportKind, Vehicle, VehicleParams, modes_of};
 
 use crate::to_py;

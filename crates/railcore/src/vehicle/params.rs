@@ -3,9 +3,9 @@
 //!
 //! Owns [`VehicleParams`], its CRH3 default set ([`VehicleParams::crh3`], each value with its
 //! provenance), the flat `section.field` names used by configuration files and bindings
-//! ([`VehicleParams::keys`], [`VehicleParams::set`], [`VehicleParams::get`]) and the
-//! validation of a parameter set ([`VehicleParams::validate`]). Relies on [`crate::error`]
-//! only. The Python model `railwind.vehicle.VehicleParams` and the files
+//! (its [`Params`] slots) and the validation of a parameter set
+//! ([`VehicleParams::validate`]). Relies on [`crate::error`] and [`crate::params`] only.
+//! The Python model `railwind.vehicle.VehicleParams` and the files
 //! `python/railwind/data/vehicles/*.toml` use the same names; a test keeps them equal.
 //!
 //! Units are SI: kg, kg·m², m, N/m, N·s/m, N·m/rad, N. Heights are measured up from the
@@ -14,6 +14,7 @@
 //! spring, one damper), as the element count is fixed by the layout (module `assembly`).
 
 use crate::error::{Error, Result};
+use crate::params::{Params, Slot};
 
 /// Car body: a rigid body with its principal axes along the track axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -260,7 +261,7 @@ impl VehicleParams {
     }
 
     /// Every parameter as `(name, rule, slot)`, in the order of the configuration files.
-    fn slots(&mut self) -> [(&'static str, Rule, &mut f64); N_KEYS] {
+    fn ruled_slots(&mut self) -> [(&'static str, Rule, &mut f64); N_KEYS] {
         use Rule::{NonNegative as N, Positive as P};
         let (c, b, w, g) = (
             &mut self.carbody,
@@ -339,72 +340,6 @@ impl VehicleParams {
         ]
     }
 
-    /// The `section.field` names of all parameters, in file order.
-    pub fn keys() -> Vec<&'static str> {
-        let mut p = Self::crh3();
-        p.slots().into_iter().map(|(key, _, _)| key).collect()
-    }
-
-    /// The value of parameter `key`.
-    ///
-    /// Errors: `UnknownName` for a key that is not a parameter.
-    pub fn get(&self, key: &str) -> Result<f64> {
-        let mut copy = *self;
-        copy.slots()
-            .into_iter()
-            .find(|(k, _, _)| *k == key)
-            .map(|(_, _, v)| *v)
-            .ok_or_else(|| unknown(key))
-    }
-
-    /// Sets parameter `key` to `value` (no validation; see [`Self::validate`]).
-    ///
-    /// Errors: `UnknownName` for a key that is not a parameter.
-    pub fn set(&mut self, key: &str, value: f64) -> Result<()> {
-        match self.slots().into_iter().find(|(k, _, _)| *k == key) {
-            Some((_, _, slot)) => {
-                *slot = value;
-                Ok(())
-            }
-            None => Err(unknown(key)),
-        }
-    }
-
-    /// A complete set from `(name, value)` pairs, e.g. a configuration file flattened to
-    /// `section.field` names; every parameter must appear exactly once. Validated.
-    ///
-    /// Errors: `UnknownName` for a name that is not a parameter, `InvalidArgument` naming a
-    /// missing or repeated parameter, and those of [`Self::validate`].
-    pub fn from_pairs(pairs: &[(String, f64)]) -> Result<Self> {
-        let mut p = Self::crh3();
-        let mut seen = [false; N_KEYS];
-        let keys = Self::keys();
-        for (key, value) in pairs {
-            let at = keys
-                .iter()
-                .position(|k| k == key)
-                .ok_or_else(|| unknown(key))?;
-            if seen[at] {
-                return Err(Error::InvalidArgument {
-                    name: keys[at],
-                    value: *value,
-                    reason: "given twice",
-                });
-            }
-            seen[at] = true;
-            p.set(key, *value)?;
-        }
-        if let Some(at) = seen.iter().position(|s| !s) {
-            return Err(Error::InvalidArgument {
-                name: keys[at],
-                value: f64::NAN,
-                reason: "missing: every vehicle parameter must be given",
-            });
-        }
-        p.validate()?;
-        Ok(p)
-    }
-
     /// Checks every value against its rule, then the geometry: the bogies do not overlap
     /// (`wheelbase < bogie_centre_distance`) and the outer wheelsets lie under the car body
     /// (`(bogie_centre_distance + wheelbase)/2 ≤ length/2`).
@@ -412,7 +347,7 @@ impl VehicleParams {
     /// Errors: `InvalidArgument` naming the first offending field and its value.
     pub fn validate(&self) -> Result<()> {
         let mut copy = *self;
-        for (name, rule, value) in copy.slots() {
+        for (name, rule, value) in copy.ruled_slots() {
             let ok = value.is_finite()
                 && match rule {
                     Rule::Positive => *value > 0.0,
@@ -449,11 +384,26 @@ impl VehicleParams {
     }
 }
 
-fn unknown(key: &str) -> Error {
-    Error::UnknownName {
-        kind: "vehicle parameter",
-        value: key.to_string(),
-        expected: "the names of VehicleParams::keys(), e.g. \"carbody.mass\"",
+impl Params for VehicleParams {
+    const KIND: &'static str = "vehicle parameter";
+    const EXPECTED: &'static str = "the names of VehicleParams::keys(), e.g. \"carbody.mass\"";
+    const MISSING: &'static str = "missing: every vehicle parameter must be given";
+
+    /// The CRH3 set, [`VehicleParams::crh3`].
+    fn defaults() -> Self {
+        Self::crh3()
+    }
+
+    fn slots(&mut self) -> Vec<(&'static str, Slot<'_>)> {
+        self.ruled_slots()
+            .into_iter()
+            .map(|(key, _, value)| (key, Slot::Real(value)))
+            .collect()
+    }
+
+    /// [`VehicleParams::validate`].
+    fn validate(&self) -> Result<()> {
+        VehicleParams::validate(self)
     }
 }
 
