@@ -11,6 +11,7 @@ use railcore::bridge::{
     Bridge, BridgeParams, Contact, Damping, MidspanHistory, MovingForces, PierSprings, SprungMass,
     moving::Unsprung, moving_forces_run, sprung_mass_run,
 };
+use railcore::params::Params as _;
 use railcore::solver::{Options, Params, StaticOptions};
 
 use crate::{dict_value, to_py};
@@ -23,33 +24,22 @@ fn get<'py, T: FromPyObjectOwned<'py>>(
     dict_value(d, "bridge parameter", key, default)
 }
 
-/// `BridgeParams` from the dict of `railwind.bridge.Bridge` (missing keys: defaults).
+/// `BridgeParams` from the dict of `railwind.bridge.Bridge`: its scalars by their
+/// `railcore::params::Params` names, and the pairs `rayleigh_frequencies` and
+/// `pier_stiffness` (missing keys or `None`: defaults).
 pub(crate) fn params(d: &Bound<'_, PyDict>) -> PyResult<BridgeParams> {
-    let mut p = BridgeParams::default();
-    p.spans = get(d, "spans", p.spans)?;
-    p.span_length = get(d, "span_length", p.span_length)?;
-    p.elements_per_span = get(d, "elements_per_span", p.elements_per_span)?;
-    p.cutoff_hz = get(d, "cutoff_hz", p.cutoff_hz)?;
-    let g = &mut p.girder;
-    g.e = get(d, "E", g.e)?;
-    g.g = get(d, "G", g.g)?;
-    g.i_vertical = get(d, "I_vertical", g.i_vertical)?;
-    g.i_lateral = get(d, "I_lateral", g.i_lateral)?;
-    g.j_torsion = get(d, "J_torsion", g.j_torsion)?;
-    g.mass_per_length = get(d, "mass_per_length", g.mass_per_length)?;
-    g.polar_mass_per_length = get(d, "polar_mass_per_length", g.polar_mass_per_length)?;
-    let ratio = get(d, "damping_ratio", p.damping.ratio())?;
-    p.damping = match get::<Option<(f64, f64)>>(d, "rayleigh_frequencies", None)? {
-        Some((f1, f2)) => Damping::Rayleigh { ratio, f1, f2 },
-        None => Damping::Modal { ratio },
-    };
+    let mut p = BridgeParams::defaults();
+    for key in BridgeParams::keys() {
+        let value = get(d, key, p.get(key).map_err(to_py)?)?;
+        p.set(key, value).map_err(to_py)?;
+    }
+    if let Some((f1, f2)) = get::<Option<(f64, f64)>>(d, "rayleigh_frequencies", None)? {
+        let ratio = p.damping.ratio();
+        p.damping = Damping::Rayleigh { ratio, f1, f2 };
+    }
     if let Some((vertical, lateral)) = get::<Option<(f64, f64)>>(d, "pier_stiffness", None)? {
         p.piers = Some(PierSprings { vertical, lateral });
     }
-    let t = &mut p.track;
-    t.offset = get(d, "track_offset", t.offset)?;
-    t.rail_half_spacing = get(d, "rail_half_spacing", t.rail_half_spacing)?;
-    t.rail_height = get(d, "rail_height", t.rail_height)?;
     Ok(p)
 }
 

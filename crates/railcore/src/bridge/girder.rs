@@ -3,9 +3,13 @@
 //!
 //! Owns [`GirderParams`] (section and material of one span), [`PierSprings`],
 //! [`Damping`], [`TrackLayout`] (where the loaded track sits on the deck) and
-//! [`BridgeParams`]. Relies on [`crate::error`] only. SI units: m, Pa, kg, N/m.
+//! [`BridgeParams`], with the flat names of their scalars ([`Params`] of [`GirderParams`]
+//! and [`BridgeParams`]; the optional pairs, pier springs and Rayleigh frequencies, are not
+//! scalars and stay fields). Relies on [`crate::error`] and [`crate::params`] only. SI
+//! units: m, Pa, kg, N/m.
 
 use crate::error::{Error, Result, non_negative, positive};
+use crate::params::{Params, Slot};
 
 /// Standard gravity used to turn the second-stage dead load into mass, m/s² \[standard\].
 pub const GRAVITY: f64 = 9.81;
@@ -235,5 +239,123 @@ impl BridgeParams {
         }
         positive("rail_half_spacing", self.track.rail_half_spacing)?;
         Ok(())
+    }
+}
+
+impl Params for GirderParams {
+    const KIND: &'static str = "girder parameter";
+    const EXPECTED: &'static str = "the names of GirderParams::keys(), e.g. \"E\"";
+
+    fn defaults() -> Self {
+        Self::default()
+    }
+
+    fn slots(&mut self) -> Vec<(&'static str, Slot<'_>)> {
+        vec![
+            ("E", Slot::Real(&mut self.e)),
+            ("G", Slot::Real(&mut self.g)),
+            ("I_vertical", Slot::Real(&mut self.i_vertical)),
+            ("I_lateral", Slot::Real(&mut self.i_lateral)),
+            ("J_torsion", Slot::Real(&mut self.j_torsion)),
+            ("mass_per_length", Slot::Real(&mut self.mass_per_length)),
+            (
+                "polar_mass_per_length",
+                Slot::Real(&mut self.polar_mass_per_length),
+            ),
+        ]
+    }
+
+    /// [`GirderParams::check`].
+    fn validate(&self) -> Result<()> {
+        self.check()
+    }
+}
+
+impl Params for BridgeParams {
+    const KIND: &'static str = "bridge parameter";
+    const EXPECTED: &'static str = "the names of BridgeParams::keys(), e.g. \"span_length\"";
+
+    fn defaults() -> Self {
+        Self::default()
+    }
+
+    /// The layout, the girder's [`GirderParams`] slots, the damping ratio (of either
+    /// damping), the cut-off and the track layout.
+    fn slots(&mut self) -> Vec<(&'static str, Slot<'_>)> {
+        let ratio = match &mut self.damping {
+            Damping::Modal { ratio } | Damping::Rayleigh { ratio, .. } => ratio,
+        };
+        let t = &mut self.track;
+        let mut slots = vec![
+            ("spans", Slot::Count(&mut self.spans)),
+            ("span_length", Slot::Real(&mut self.span_length)),
+            (
+                "elements_per_span",
+                Slot::Count(&mut self.elements_per_span),
+            ),
+        ];
+        slots.extend(self.girder.slots());
+        slots.extend([
+            ("damping_ratio", Slot::Real(ratio)),
+            ("cutoff_hz", Slot::Real(&mut self.cutoff_hz)),
+            ("track_offset", Slot::Real(&mut t.offset)),
+            ("rail_half_spacing", Slot::Real(&mut t.rail_half_spacing)),
+            ("rail_height", Slot::Real(&mut t.rail_height)),
+        ]);
+        slots
+    }
+
+    /// [`BridgeParams::check`].
+    fn validate(&self) -> Result<()> {
+        self.check()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_scalar_has_one_name_and_reaches_its_field() {
+        let keys = BridgeParams::keys();
+        for (i, key) in keys.iter().enumerate() {
+            assert!(!keys[..i].contains(key), "{key} twice");
+        }
+        let mut p = BridgeParams::default();
+        p.set("spans", 3.0).unwrap();
+        p.set("G", 1.0e10).unwrap();
+        p.set("damping_ratio", 0.05).unwrap();
+        p.set("rail_height", 1.5).unwrap();
+        assert_eq!(p.spans, 3);
+        assert_eq!(p.girder.g, 1.0e10);
+        assert_eq!(p.damping, Damping::Modal { ratio: 0.05 });
+        assert_eq!(p.track.rail_height, 1.5);
+        assert!(p.set("spans", 1.5).is_err());
+        assert!(matches!(
+            p.set("mu", 1.0),
+            Err(Error::UnknownName {
+                kind: "bridge parameter",
+                ..
+            })
+        ));
+    }
+
+    #[test]
+    fn pairs_of_the_default_round_trip_and_are_validated() {
+        let pairs: Vec<(String, f64)> = BridgeParams::default()
+            .to_pairs()
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect();
+        assert_eq!(
+            BridgeParams::from_pairs(&pairs).unwrap(),
+            BridgeParams::default()
+        );
+        let mut bad = pairs.clone();
+        bad[0].1 = 0.0;
+        assert!(matches!(
+            BridgeParams::from_pairs(&bad),
+            Err(Error::InvalidArgument { name: "spans", .. })
+        ));
     }
 }
