@@ -1,5 +1,6 @@
-"""The vehicle API: packaged parameter sets, TOML round trip, agreement with the Rust core,
-closed-form car-body frequencies, static deflections and the modes table."""
+"""The vehicle API: packaged parameter sets, TOML round trip, closed-form car-body
+frequencies, static deflections and the modes table (agreement with the Rust core's defaults:
+test_param_contracts.py)."""
 
 import math
 import tomllib
@@ -8,19 +9,9 @@ from importlib import resources
 import numpy as np
 import pytest
 
-from railwind import _railcore
 from railwind.vehicle import VehicleParams, matrices, modes
 
 G = 9.81
-
-
-def test_packaged_crh3_equals_the_rust_defaults():
-    # The TOML file and railcore's VehicleParams::crh3() must not drift apart.
-    assert VehicleParams.crh3().flat() == _railcore.vehicle_crh3()
-
-
-def test_python_and_rust_know_the_same_parameter_names():
-    assert list(VehicleParams.crh3().flat()) == _railcore.vehicle_keys()
 
 
 def test_every_packaged_value_carries_a_provenance_tag():

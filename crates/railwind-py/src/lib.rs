@@ -10,6 +10,7 @@ mod bridge;
 mod contact;
 mod errors;
 mod on_track;
+mod params;
 mod system;
 mod track;
 mod vehicle;
@@ -48,11 +49,13 @@ mod _railcore {
     #[pymodule_export]
     use crate::on_track::{linear_critical_speed_on_track, modes_on_track};
     #[pymodule_export]
+    use crate::params::{param_defaults, param_keys};
+    #[pymodule_export]
     use crate::system::simulate_coupled;
     #[pymodule_export]
     use crate::track::{track_evaluate, track_irregularities, track_psd};
     #[pymodule_export]
-    use crate::vehicle::{vehicle_crh3, vehicle_keys, vehicle_matrices, vehicle_modes};
+    use crate::vehicle::{vehicle_matrices, vehicle_modes};
     #[pymodule_export]
     use crate::wind::{
         friction_velocity, ground_spectrum, ground_variance, hold, running_cross_spectrum,

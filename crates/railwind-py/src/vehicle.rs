@@ -1,5 +1,6 @@
-//! Bindings of `railcore::vehicle`: parameter names and defaults, the car's matrices and its
-//! named eigenmodes. Parameters arrive as a flat `{"section.field": value}` dict.
+//! Bindings of `railcore::vehicle`: the car's matrices and its named eigenmodes (the
+//! parameters' names and defaults are in `params`). Parameters arrive as a flat
+//! `{"section.field": value}` dict.
 
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
@@ -48,22 +49,6 @@ fn array2<'py>(
     let a = numpy::ndarray::Array2::from_shape_vec((rows, cols), v)
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     Ok(a.into_pyarray(py))
-}
-
-/// The `section.field` names of every vehicle parameter, in file order.
-#[pyfunction]
-pub fn vehicle_keys() -> Vec<&'static str> {
-    VehicleParams::keys()
-}
-
-/// The CRH3 defaults of railcore as `{name: value}`.
-#[pyfunction]
-pub fn vehicle_crh3() -> PyResult<HashMap<&'static str, f64>> {
-    let p = VehicleParams::crh3();
-    VehicleParams::keys()
-        .into_iter()
-        .map(|k| p.get(k).map(|v| (k, v)).map_err(to_py))
-        .collect()
 }
 
 /// `M`, `C`, `K` (n × n) and the gravity load (n) of the car, with the DOF names.
