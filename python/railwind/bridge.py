@@ -70,11 +70,22 @@ SCENARIO_FIELDS = frozenset(
 PAIRS = {"rayleigh_frequencies": ("f1", "f2"), "pier_stiffness": ("vertical", "lateral")}
 
 
+#: The parameters that are counts; railcore hands every default over as a float.
+COUNTS = frozenset({"spans", "elements_per_span"})
+
+
 @cache
 def defaults() -> dict[str, dict[str, Any]]:
-    """The entries of ``data/bridges/default.toml``: ``{name: {"value", "provenance", …}}``."""
+    """The entries of ``data/bridges/default.toml``: ``{name: {"value", "provenance", …}}``.
+    The file holds the provenance of railcore's bridge parameters and the value of the inputs
+    of :func:`_derived`; each value of railcore's parameters comes from the core
+    (``_railcore.param_defaults("bridge")``), so the numbers live in one place."""
     ref = resources.files("railwind") / "data" / "bridges" / "default.toml"
-    return tomllib.loads(ref.read_text(encoding="utf-8"))
+    entries = tomllib.loads(ref.read_text(encoding="utf-8"))
+    for name, value in _railcore.param_defaults("bridge").items():
+        if name in entries:
+            entries[name]["value"] = int(value) if name in COUNTS else value
+    return entries
 
 
 def _default(name: str) -> Any:
