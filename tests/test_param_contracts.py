@@ -1,6 +1,6 @@
 """The parameter contract at the boundary: for every parameter set that railcore and Python
-both hold, the Python side knows the same names, in the same order, with the same defaults
-as railcore's ``param_keys``/``param_defaults``."""
+both hold, the Python side knows the same names, in the same order, and every default it holds
+equals railcore's (``param_keys``/``param_defaults``)."""
 
 from collections.abc import Callable
 
@@ -9,6 +9,7 @@ import pytest
 from railwind import _railcore
 from railwind.bridge import PAIRS, Bridge
 from railwind.errors import ConfigError
+from railwind.scenario import PAD_STIFFNESS_DEFAULT, TrackSection
 from railwind.vehicle import VehicleParams
 
 
@@ -18,22 +19,37 @@ def _bridge() -> dict[str, float]:
     return {k: v for k, v in Bridge().resolved().items() if k not in PAIRS}
 
 
-#: The Python side's defaults of each kind, as ``{name: value}``.
+def _rail_pads() -> dict[str, float]:
+    # The scenario leaves the pads' values unset (the core's); it holds only the stiffnesses
+    # for its check of the static deflection.
+    return {f"rail_pad_stiffness_{d}": v for d, v in PAD_STIFFNESS_DEFAULT.items()}
+
+
+#: The defaults that the Python side holds of each kind, as ``{name: value}``.
 PYTHON_DEFAULTS: dict[str, Callable[[], dict[str, float]]] = {
     "vehicle": lambda: VehicleParams.crh3().flat(),
     "bridge": _bridge,
+    "rail_pads": _rail_pads,
+}
+
+#: The names that the Python side knows of each kind, in order.
+PYTHON_NAMES: dict[str, Callable[[], list[str]]] = {
+    "vehicle": lambda: list(VehicleParams.crh3().flat()),
+    "bridge": lambda: list(_bridge()),
+    "rail_pads": TrackSection.pad_fields,
 }
 
 
-@pytest.mark.parametrize("kind", sorted(PYTHON_DEFAULTS))
+@pytest.mark.parametrize("kind", sorted(PYTHON_NAMES))
 def test_python_knows_the_core_names_in_order(kind: str) -> None:
-    assert list(PYTHON_DEFAULTS[kind]()) == _railcore.param_keys(kind)
+    assert PYTHON_NAMES[kind]() == _railcore.param_keys(kind)
 
 
 @pytest.mark.parametrize("kind", sorted(PYTHON_DEFAULTS))
 def test_python_defaults_equal_the_core_key_for_key(kind: str) -> None:
     python, core = PYTHON_DEFAULTS[kind](), _railcore.param_defaults(kind)
-    differ = {k: (python.get(k), v) for k, v in core.items() if python.get(k) != v}
+    assert python, f"{kind}: the Python side holds no default"
+    differ = {k: (v, core.get(k)) for k, v in python.items() if core.get(k) != v}
     assert not differ, f"{kind}: (python, core) differ for {differ}"
 
 

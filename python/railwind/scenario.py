@@ -45,6 +45,7 @@ from pydantic import (
     model_validator,
 )
 
+from railwind import _railcore
 from railwind.errors import ConfigError
 from railwind.indices import SPERLING_BAND
 from railwind.wind.coherence import renamed_form_message
@@ -136,8 +137,13 @@ PAD_DEFLECTION = {"vertical": 0.010, "lateral": 0.002}
 #: S1002 on UIC60 1:40 (0.024) and above LMA on 60N (0.032).
 PAD_CONTACT_SLOPE = 0.05
 
-#: The core's rail-pad stiffnesses when unset, N/m (railcore::system::rail_pads).
-PAD_STIFFNESS_DEFAULT = {"vertical": 1.478e8, "lateral": 5.26e7}
+#: The core's rail-pad settings when unset (railcore::system::RailPads), by field name.
+PAD_DEFAULTS = _railcore.param_defaults("rail_pads")
+
+#: The core's rail-pad stiffnesses when unset, N/m.
+PAD_STIFFNESS_DEFAULT = {
+    d: PAD_DEFAULTS[f"rail_pad_stiffness_{d}"] for d in ("vertical", "lateral")
+}
 
 #: Standard gravity, m/s².
 GRAVITY = 9.81
@@ -296,22 +302,40 @@ class TrackSection(Section):
         "spring–damper to the deck (off: rails rigid on the deck) [default, assumed: off]",
     )
     rail_pad_stiffness_vertical: MaybeReal = Field(
-        None, gt=0, description="pad layer, vertical stiffness per wheel, N/m (unset: 1.478e8)"
+        None,
+        gt=0,
+        description="pad layer, vertical stiffness per wheel, N/m "
+        f"(unset: {PAD_DEFAULTS['rail_pad_stiffness_vertical']:.4g})",
     )
     rail_pad_stiffness_lateral: MaybeReal = Field(
-        None, gt=0, description="pad layer, lateral stiffness per wheel, N/m (unset: 5.26e7)"
+        None,
+        gt=0,
+        description="pad layer, lateral stiffness per wheel, N/m "
+        f"(unset: {PAD_DEFAULTS['rail_pad_stiffness_lateral']:.4g})",
     )
     rail_pad_damping_vertical: MaybeReal = Field(
-        None, ge=0, description="pad layer, vertical damping per wheel, N·s/m (unset: 1.279e5)"
+        None,
+        ge=0,
+        description="pad layer, vertical damping per wheel, N·s/m "
+        f"(unset: {PAD_DEFAULTS['rail_pad_damping_vertical']:.4g})",
     )
     rail_pad_damping_lateral: MaybeReal = Field(
-        None, ge=0, description="pad layer, lateral damping per wheel, N·s/m (unset: 6.57e4)"
+        None,
+        ge=0,
+        description="pad layer, lateral damping per wheel, N·s/m "
+        f"(unset: {PAD_DEFAULTS['rail_pad_damping_lateral']:.4g})",
     )
     rail_mass_vertical: MaybeReal = Field(
-        None, gt=0, description="pad layer, rail mass per wheel moving vertically, kg (64.6)"
+        None,
+        gt=0,
+        description="pad layer, rail mass per wheel moving vertically, kg "
+        f"(unset: {PAD_DEFAULTS['rail_mass_vertical']:.4g})",
     )
     rail_mass_lateral: MaybeReal = Field(
-        None, gt=0, description="pad layer, rail mass per wheel moving laterally, kg (49.8)"
+        None,
+        gt=0,
+        description="pad layer, rail mass per wheel moving laterally, kg "
+        f"(unset: {PAD_DEFAULTS['rail_mass_lateral']:.4g})",
     )
 
     @classmethod
@@ -418,6 +442,7 @@ class BridgeSection(Section):
         from railwind.bridge import Bridge
 
         return Bridge(**{k: v for k, v in self.model_dump().items() if v is not None}).resolved()
+
 
 
 class RunSection(Section):

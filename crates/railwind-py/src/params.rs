@@ -7,18 +7,20 @@ use pyo3::types::PyDict;
 
 use railcore::bridge::BridgeParams;
 use railcore::params::Params;
+use railcore::system::RailPads;
 use railcore::vehicle::VehicleParams;
 
 use crate::config_error;
 
 /// The kinds of parameter set.
-const KINDS: [&str; 2] = ["vehicle", "bridge"];
+const KINDS: [&str; 3] = ["vehicle", "bridge", "rail_pads"];
 
 /// The default `(name, value)` pairs of one kind, in file order.
 fn pairs(kind: &str) -> PyResult<Vec<(&'static str, f64)>> {
     match kind {
         "vehicle" => Ok(VehicleParams::defaults().to_pairs()),
         "bridge" => Ok(BridgeParams::defaults().to_pairs()),
+        "rail_pads" => Ok(RailPads::defaults().to_pairs()),
         _ => Err(config_error(format!(
             "unknown parameter kind {kind:?}; expected one of {KINDS:?}"
         ))),

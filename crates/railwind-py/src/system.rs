@@ -13,6 +13,7 @@ use pyo3::types::PyDict;
 
 use railcore::bridge::Bridge;
 use railcore::contact::{ContactParams, WheelsetContact};
+use railcore::params::Params as _;
 use railcore::solver::{Options, Params, StaticOptions};
 use railcore::system::{
     CoupledSystem, RailPads, RunOptions, RunResult, Status, SystemParams, WindLoads,
@@ -69,16 +70,8 @@ fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
 /// The rail-pad layer: on with `rail_pads = True`, each value given or
 /// `railcore::system::RailPads`' default; off otherwise, and then no value may be given.
 fn rail_pads(d: &Bound<'_, PyDict>) -> PyResult<Option<RailPads>> {
-    const KEYS: [&str; 6] = [
-        "rail_mass_vertical",
-        "rail_mass_lateral",
-        "rail_pad_stiffness_vertical",
-        "rail_pad_stiffness_lateral",
-        "rail_pad_damping_vertical",
-        "rail_pad_damping_lateral",
-    ];
     if !item(d, "rail_pads", false)? {
-        for key in KEYS {
+        for key in RailPads::keys() {
             if !d.get_item(key)?.is_none_or(|v| v.is_none()) {
                 return Err(config_error(format!(
                     "setting {key} is given but rail_pads is false (the pad layer is off)"
@@ -87,17 +80,10 @@ fn rail_pads(d: &Bound<'_, PyDict>) -> PyResult<Option<RailPads>> {
         }
         return Ok(None);
     }
-    let mut r = RailPads::default();
-    let fields = [
-        &mut r.mass_vertical,
-        &mut r.mass_lateral,
-        &mut r.stiffness_vertical,
-        &mut r.stiffness_lateral,
-        &mut r.damping_vertical,
-        &mut r.damping_lateral,
-    ];
-    for (key, field) in KEYS.into_iter().zip(fields) {
-        *field = item(d, key, *field)?;
+    let mut r = RailPads::defaults();
+    for key in RailPads::keys() {
+        let value = item(d, key, r.get(key).map_err(to_py)?)?;
+        r.set(key, value).map_err(to_py)?;
     }
     Ok(Some(r))
 }

@@ -1,6 +1,7 @@
 //! The optional rail-pad/fastener layer of the track (physics §12).
 //!
-//! Owns [`RailPads`] (the per-wheel settings), [`DiscreteSupport`] (their derivation from a
+//! Owns [`RailPads`] (the per-wheel settings, with their [`Params`] names),
+//! [`DiscreteSupport`] (their derivation from a
 //! rail on discrete fasteners) and `PadLayer`, the layer inside a coupled system: the
 //! diagonal block of the rail masses, the rail state each wheel meets, and the pad forces
 //! and their tangent between each rail mass and the deck. Relies on the bridge's rail rows
@@ -24,6 +25,7 @@
 use crate::bridge::RailRows;
 use crate::contact::{RailPair, RailState};
 use crate::error::{Result, positive};
+use crate::params::{Params, Slot};
 use crate::solver::model::{Block, SparseRow, Tangent};
 
 /// The per-wheel rail-pad/fastener layer: an effective rail mass on an effective pad
@@ -67,6 +69,44 @@ impl RailPads {
         crate::error::non_negative("rail_pad_damping_vertical", self.damping_vertical)?;
         crate::error::non_negative("rail_pad_damping_lateral", self.damping_lateral)?;
         Ok(())
+    }
+}
+
+impl Params for RailPads {
+    const KIND: &'static str = "rail-pad parameter";
+    const EXPECTED: &'static str = "the names of RailPads::keys(), e.g. \"rail_mass_vertical\"";
+
+    /// [`RailPads::default`].
+    fn defaults() -> Self {
+        Self::default()
+    }
+
+    fn slots(&mut self) -> Vec<(&'static str, Slot<'_>)> {
+        vec![
+            (
+                "rail_pad_stiffness_vertical",
+                Slot::Real(&mut self.stiffness_vertical),
+            ),
+            (
+                "rail_pad_stiffness_lateral",
+                Slot::Real(&mut self.stiffness_lateral),
+            ),
+            (
+                "rail_pad_damping_vertical",
+                Slot::Real(&mut self.damping_vertical),
+            ),
+            (
+                "rail_pad_damping_lateral",
+                Slot::Real(&mut self.damping_lateral),
+            ),
+            ("rail_mass_vertical", Slot::Real(&mut self.mass_vertical)),
+            ("rail_mass_lateral", Slot::Real(&mut self.mass_lateral)),
+        ]
+    }
+
+    /// [`RailPads::check`].
+    fn validate(&self) -> Result<()> {
+        self.check()
     }
 }
 
