@@ -56,7 +56,9 @@ def test_an_argument_out_of_range_is_a_config_error_naming_it_with_its_value():
             '"hertz"',
         ),
         (
-            lambda: _railcore.vehicle_modes(_railcore.param_defaults("vehicle"), 35, "rigid", ["bogie3"]),
+            lambda: _railcore.vehicle_modes(
+                _railcore.param_defaults("vehicle"), 35, "rigid", ["bogie3"]
+            ),
             "body",
             "bogie3",
             '"wheelset4"',
