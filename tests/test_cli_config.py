@@ -4,14 +4,25 @@ import tomllib
 
 from typer.testing import CliRunner
 
+from railwind.bridge import Bridge
 from railwind.cli import app
-from railwind.scenario import Scenario
+from railwind.scenario import BridgeSection, Scenario
 
 
 def test_config_prints_the_default_scenario_as_toml():
     result = CliRunner().invoke(app, ["config"])
     assert result.exit_code == 0, result.output
-    assert Scenario.from_dict(tomllib.loads(result.output)) == Scenario.default()
+    printed, default = Scenario.from_dict(tomllib.loads(result.output)), Scenario.default()
+    assert printed.bridge.resolved() == default.bridge.resolved()
+    assert printed.model_copy(update={"bridge": default.bridge}) == default
+
+
+def test_config_prints_the_bridge_with_its_values():
+    result = CliRunner().invoke(app, ["config"])
+    printed = tomllib.loads(result.output)["bridge"]
+    resolved = Bridge().resolved()
+    assert printed == {name: resolved[name] for name in BridgeSection.model_fields}
+    assert isinstance(printed["spans"], int) and isinstance(printed["elements_per_span"], int)
 
 
 def test_config_completes_a_file_and_reports_bad_keys(tmp_path):

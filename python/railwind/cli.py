@@ -412,7 +412,7 @@ def config(
     ] = None,
 ) -> None:
     """Prints the default scenario (or PATH completed with its defaults, and the --set values)
-    as TOML, once the scenario's checks have passed."""
+    as TOML, once the scenario's checks have passed; the bridge with every value filled in."""
     from railwind.scenario import Scenario, parse_assignments
 
     try:
@@ -420,6 +420,7 @@ def config(
         scenario = scenario.with_values(parse_assignments(set_))
     except RailwindError as error:
         _error_exit(str(error))
+    scenario = scenario.model_copy(update={"bridge": scenario.bridge.filled()})
     typer.echo(scenario.to_toml(), nl=False)
 
 

@@ -443,6 +443,11 @@ class BridgeSection(Section):
 
         return Bridge(**{k: v for k, v in self.model_dump().items() if v is not None}).resolved()
 
+    def filled(self) -> BridgeSection:
+        """This section with every value set, the unset ones at their defaults (the same
+        bridge, written out in full)."""
+        resolved = self.resolved()
+        return self.model_copy(update={k: resolved[k] for k in type(self).model_fields})
 
 
 class RunSection(Section):
