@@ -1,0 +1,58 @@
+"""The parameter contract at the boundary: for every parameter set that railcore and Python
+both hold, the Python side knows the same names, in the same order, and every default it holds
+equals railcore's (``param_keys``/``param_defaults``)."""
+
+from collections.abc import Callable
+
+import pytest
+
+from railwind import _railcore
+from railwind.bridge import PAIRS, Bridge
+from railwind.errors import ConfigError
+from railwind.scenario import PAD_STIFFNESS_DEFAULT, TrackSection
+from railwind.vehicle import VehicleParams
+
+
+def _bridge() -> dict[str, float]:
+    # The optional pairs (Rayleigh frequencies, pier springs) are off by default and are not
+    # scalar parameters of the core.
+    return {k: v for k, v in Bridge().resolved().items() if k not in PAIRS}
+
+
+def _rail_pads() -> dict[str, float]:
+    # The scenario leaves the pads' values unset (the core's); it holds only the stiffnesses
+    # for its check of the static deflection.
+    return {f"rail_pad_stiffness_{d}": v for d, v in PAD_STIFFNESS_DEFAULT.items()}
+
+
+#: The defaults that the Python side holds of each kind, as ``{name: value}``.
+PYTHON_DEFAULTS: dict[str, Callable[[], dict[str, float]]] = {
+    "vehicle": lambda: VehicleParams.crh3().flat(),
+    "bridge": _bridge,
+    "rail_pads": _rail_pads,
+}
+
+#: The names that the Python side knows of each kind, in order.
+PYTHON_NAMES: dict[str, Callable[[], list[str]]] = {
+    "vehicle": lambda: list(VehicleParams.crh3().flat()),
+    "bridge": lambda: list(_bridge()),
+    "rail_pads": TrackSection.pad_fields,
+}
+
+
+@pytest.mark.parametrize("kind", sorted(PYTHON_NAMES))
+def test_python_knows_the_core_names_in_order(kind: str) -> None:
+    assert PYTHON_NAMES[kind]() == _railcore.param_keys(kind)
+
+
+@pytest.mark.parametrize("kind", sorted(PYTHON_DEFAULTS))
+def test_python_defaults_equal_the_core_key_for_key(kind: str) -> None:
+    python, core = PYTHON_DEFAULTS[kind](), _railcore.param_defaults(kind)
+    assert python, f"{kind}: the Python side holds no default"
+    differ = {k: (v, core.get(k)) for k, v in python.items() if core.get(k) != v}
+    assert not differ, f"{kind}: (python, core) differ for {differ}"
+
+
+def test_an_unknown_kind_names_the_known_ones() -> None:
+    with pytest.raises(ConfigError, match="vehicle"):
+        _railcore.param_defaults("vehicel")
