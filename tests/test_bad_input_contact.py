@@ -129,8 +129,9 @@ def pair():
         ({"fastsim_grid": -5}, "fastsim_grid"),
         ({"fastsim_grid": 40.0}, "fastsim_grid"),
         ({"tables": "no"}, "tables"),
-        ({"mu": 1.5}, "mu"),
-        ({"mu": NAN}, "mu"),
+        ({"friction": 1.5}, "friction"),
+        ({"mu": 0.3}, "mu"),  # one name per quantity: friction
+        ({"friction": NAN}, "friction"),
         ({"gauge": INF}, "gauge"),
         ({"inclination": -0.1}, "inclination"),
         ({"nu": 0.5}, "nu"),

@@ -121,7 +121,11 @@ def test_bad_wheelset_input_names_the_argument(wheelset, call, name):
 
 @pytest.mark.parametrize(
     ("params", "name"),
-    [({"mu": -0.1}, "mu"), ({"creep_law": "magic"}, "creep_law"), ({"gage": 1.4}, "gage")],
+    [
+        ({"friction": -0.1}, "friction"),
+        ({"creep_law": "magic"}, "creep_law"),
+        ({"gage": 1.4}, "gage"),
+    ],
 )
 def test_bad_wheelset_parameters_name_the_parameter(params, name):
     with pytest.raises(ConfigError, match=name):

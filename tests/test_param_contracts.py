@@ -8,6 +8,7 @@ import pytest
 
 from railwind import _railcore
 from railwind.bridge import PAIRS, Bridge
+from railwind.contact.wheelset import DEFAULTS as CONTACT_DEFAULTS
 from railwind.errors import ConfigError
 from railwind.scenario import PAD_STIFFNESS_DEFAULT, TrackSection
 from railwind.vehicle import VehicleParams
@@ -25,11 +26,17 @@ def _rail_pads() -> dict[str, float]:
     return {f"rail_pad_stiffness_{d}": v for d, v in PAD_STIFFNESS_DEFAULT.items()}
 
 
+def _contact() -> dict[str, float]:
+    # The creep law, its grid and the tables flag are chosen by name, not parameters.
+    return {k: v for k, v in CONTACT_DEFAULTS.items() if isinstance(v, float)}
+
+
 #: The defaults that the Python side holds of each kind, as ``{name: value}``.
 PYTHON_DEFAULTS: dict[str, Callable[[], dict[str, float]]] = {
     "vehicle": lambda: VehicleParams.crh3().flat(),
     "bridge": _bridge,
     "rail_pads": _rail_pads,
+    "contact": _contact,
 }
 
 #: The names that the Python side knows of each kind, in order.
@@ -37,6 +44,7 @@ PYTHON_NAMES: dict[str, Callable[[], list[str]]] = {
     "vehicle": lambda: list(VehicleParams.crh3().flat()),
     "bridge": lambda: list(_bridge()),
     "rail_pads": TrackSection.pad_fields,
+    "contact": lambda: list(_contact()),
 }
 
 

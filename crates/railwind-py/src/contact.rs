@@ -9,11 +9,11 @@ use pyo3::types::PyDict;
 use railcore::contact::kalker::{Creepages, coefficients};
 use railcore::contact::profile::{Profile, ProfileKind, TextOptions};
 use railcore::contact::search::Placement;
-use railcore::contact::tables::TableGrid;
 use railcore::contact::{
     ContactParams, CreepLaw, EllipticPatch, PatchForces, RailPair, RailState, WheelForces,
     WheelsetContact, WheelsetState,
 };
+use railcore::params::Params as _;
 
 use crate::to_py;
 
@@ -207,44 +207,33 @@ pub fn geometry_sweep<'py>(
     Ok(dict)
 }
 
-/// Contact parameters from a dict with the field names of `ContactParams` (SI units);
+/// Contact parameters from a dict with the names of `ContactParams::keys()` (SI units);
 /// missing keys keep railcore's defaults. `creep_law` is "shen_hedrick_elkins", "linear"
 /// or "fastsim" (with `fastsim_grid` strips and cells), `tables` false searches directly.
-fn wheelset_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
-    let p = ContactParams::default();
-    let get = |key: &str, default: f64| crate::dict_value(d, "contact parameter", key, default);
-    let law: String = crate::dict_value(
-        d,
-        "contact parameter",
-        "creep_law",
-        "shen_hedrick_elkins".to_string(),
-    )?;
-    let grid: Option<usize> = crate::dict_value(d, "contact parameter", "fastsim_grid", None)?;
-    let mut creep_law = law.parse::<CreepLaw>().map_err(to_py)?;
-    if let Some(cells) = grid {
-        creep_law = creep_law.with_grid(cells);
+pub(crate) fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
+    const WHAT: &str = "contact parameter";
+    let mut p = ContactParams::default();
+    for key in ContactParams::keys() {
+        let value = crate::dict_value(d, WHAT, key, p.get(key).map_err(to_py)?)?;
+        p.set(key, value).map_err(to_py)?;
     }
-    let tables: bool = crate::dict_value(d, "contact parameter", "tables", true)?;
-    Ok(ContactParams {
-        gauge: get("gauge", p.gauge)?,
-        gauge_depth: get("gauge_depth", p.gauge_depth)?,
-        inclination: get("inclination", p.inclination)?,
-        flange_back_distance: get("flange_back_distance", p.flange_back_distance)?,
-        flange_back_position: get("flange_back_position", p.flange_back_position)?,
-        r0: get("r0", p.r0)?,
-        e: get("E", p.e)?,
-        nu: get("nu", p.nu)?,
-        mu: get("mu", p.mu)?,
-        creep_law,
-        table: tables.then(TableGrid::default),
-    })
+    if let Some(law) = crate::dict_value::<Option<String>>(d, WHAT, "creep_law", None)? {
+        p.creep_law = law.parse().map_err(to_py)?;
+    }
+    if let Some(cells) = crate::dict_value::<Option<usize>>(d, WHAT, "fastsim_grid", None)? {
+        p.creep_law = p.creep_law.with_grid(cells);
+    }
+    if !crate::dict_value(d, WHAT, "tables", true)? {
+        p.table = None;
+    }
+    Ok(p)
 }
 
 /// `railcore::contact::WheelsetContact`, built once (profiles placed, tables built).
 #[pyclass(frozen, name = "WheelsetContactCore", module = "railwind._railcore")]
 pub struct PyWheelsetContact(WheelsetContact);
 
-/// Builds the wheelset contact of `wheel` on `rail` with `params` (see `wheelset_params`).
+/// Builds the wheelset contact of `wheel` on `rail` with `params` (see `contact_params`).
 #[pyfunction]
 pub fn wheelset_contact_new<'py>(
     py: Python<'py>,
@@ -254,7 +243,7 @@ pub fn wheelset_contact_new<'py>(
 ) -> PyResult<PyWheelsetContact> {
     let w = import(&wheel.0, &wheel.1, &wheel.2, wheel.3, &wheel.4)?;
     let r = import(&rail.0, &rail.1, &rail.2, rail.3, &rail.4)?;
-    let p = wheelset_params(params)?;
+    let p = contact_params(params)?;
     let contact = py
         .detach(|| WheelsetContact::new(&w, &r, &p))
         .map_err(to_py)?;

@@ -16,8 +16,8 @@ use railcore::system::modes::{
 use railcore::vehicle::Vehicle;
 
 use crate::bridge::params as bridge_params;
+use crate::contact::contact_params;
 use crate::contact::{ProfileIn, import as import_profile};
-use crate::system::contact_params;
 use crate::to_py;
 use crate::vehicle::{dof_set, params as vehicle_params};
 

@@ -6,6 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use railcore::bridge::BridgeParams;
+use railcore::contact::ContactParams;
 use railcore::params::Params;
 use railcore::system::RailPads;
 use railcore::vehicle::VehicleParams;
@@ -13,7 +14,7 @@ use railcore::vehicle::VehicleParams;
 use crate::config_error;
 
 /// The kinds of parameter set.
-const KINDS: [&str; 3] = ["vehicle", "bridge", "rail_pads"];
+const KINDS: [&str; 4] = ["vehicle", "bridge", "rail_pads", "contact"];
 
 /// The default `(name, value)` pairs of one kind, in file order.
 fn pairs(kind: &str) -> PyResult<Vec<(&'static str, f64)>> {
@@ -21,6 +22,7 @@ fn pairs(kind: &str) -> PyResult<Vec<(&'static str, f64)>> {
         "vehicle" => Ok(VehicleParams::defaults().to_pairs()),
         "bridge" => Ok(BridgeParams::defaults().to_pairs()),
         "rail_pads" => Ok(RailPads::defaults().to_pairs()),
+        "contact" => Ok(ContactParams::defaults().to_pairs()),
         _ => Err(config_error(format!(
             "unknown parameter kind {kind:?}; expected one of {KINDS:?}"
         ))),

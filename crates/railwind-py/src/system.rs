@@ -12,7 +12,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use railcore::bridge::Bridge;
-use railcore::contact::{ContactParams, WheelsetContact};
+use railcore::contact::WheelsetContact;
+
+use crate::contact::contact_params;
 use railcore::params::Params as _;
 use railcore::solver::{Options, Params, StaticOptions};
 use railcore::system::{
@@ -34,19 +36,6 @@ fn item<'py, T: FromPyObjectOwned<'py>>(
     default: T,
 ) -> PyResult<T> {
     dict_value(d, "setting", key, default)
-}
-
-pub(crate) fn contact_params(d: &Bound<'_, PyDict>) -> PyResult<ContactParams> {
-    let mut p = ContactParams::default();
-    p.gauge = item(d, "gauge", p.gauge)?;
-    p.inclination = item(d, "inclination", p.inclination)?;
-    p.mu = item(d, "friction", p.mu)?;
-    p.r0 = item(d, "r0", p.r0)?;
-    p.flange_back_distance = item(d, "flange_back_distance", p.flange_back_distance)?;
-    if let Some(law) = item::<Option<String>>(d, "creep_law", None)? {
-        p.creep_law = law.parse().map_err(to_py)?;
-    }
-    Ok(p)
 }
 
 fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {

@@ -14,11 +14,12 @@ from __future__ import annotations
 from railwind import _railcore
 from railwind._checks import choice, integer, like_scenario, non_negative, number, positive
 
+_CORE = _railcore.param_defaults("contact")  # railcore::contact::ContactParams
 #: Steel, physics §14.1 [literature, unchecked].
-E_STEEL = 2.06e11
-NU_STEEL = 0.3
+E_STEEL: float = _CORE["E"]
+NU_STEEL: float = _CORE["nu"]
 #: Friction coefficient, physics §14.3 (0.3–0.4) [default, assumed].
-MU_DEFAULT = 0.3
+MU_DEFAULT: float = _CORE["friction"]
 LAWS = ("shen_hedrick_elkins", "linear", "fastsim")
 
 #: Fewest strips (and cells per strip) of the FASTSIM grid. Below 10 the tractions are too

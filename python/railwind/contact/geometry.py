@@ -21,12 +21,14 @@ from railwind.contact.conicity import equivalent_conicity
 from railwind.contact.profiles import Profile
 from railwind.errors import ConfigError
 
-GAUGE = 1.435
-GAUGE_DEPTH = 0.014
-INCLINATION = 1.0 / 40.0
-FLANGE_BACK_DISTANCE = 1.360
-FLANGE_BACK_POSITION = -0.070
-R0 = 0.46
+#: The geometric defaults of railcore::contact::ContactParams, where their provenance is.
+_CORE = _railcore.param_defaults("contact")
+GAUGE: float = _CORE["gauge"]
+GAUGE_DEPTH: float = _CORE["gauge_depth"]
+INCLINATION: float = _CORE["inclination"]
+FLANGE_BACK_DISTANCE: float = _CORE["flange_back_distance"]
+FLANGE_BACK_POSITION: float = _CORE["flange_back_position"]
+R0: float = _CORE["r0"]
 
 __all__ = ["equivalent_conicity", "geometry"]
 

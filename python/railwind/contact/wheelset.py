@@ -52,7 +52,7 @@ DEFAULTS: dict[str, Any] = {
     "r0": R0,
     "E": E_STEEL,
     "nu": NU_STEEL,
-    "mu": MU_DEFAULT,
+    "friction": MU_DEFAULT,
     "creep_law": "shen_hedrick_elkins",
     "fastsim_grid": 40,
     "tables": True,
@@ -67,7 +67,7 @@ class WheelsetContact:
 
     ``params`` (SI units; defaults in :data:`DEFAULTS`): ``gauge``, ``gauge_depth``,
     ``inclination``, ``flange_back_distance``, ``flange_back_position``, ``r0``, ``E``,
-    ``nu``, ``mu`` (friction, (0, 1]), ``creep_law`` (``"shen_hedrick_elkins"``,
+    ``nu``, ``friction`` ((0, 1]), ``creep_law`` (``"shen_hedrick_elkins"``,
     ``"linear"``, ``"fastsim"``), ``fastsim_grid`` (strips and cells, at least
     :data:`~railwind.contact.creep.MIN_FASTSIM_GRID`), ``tables`` (False: direct search at
     every evaluation). Gauge, inclination and friction take the ranges of the scenario's
@@ -87,7 +87,7 @@ class WheelsetContact:
             p[key] = like_scenario(key, p[key], f"track.{key}")
         p["flange_back_position"] = number("flange_back_position", p["flange_back_position"])
         p["nu"] = number("nu", p["nu"])  # the core checks its range
-        p["mu"] = friction("mu", p["mu"])
+        p["friction"] = friction("friction", p["friction"])
         choice("creep_law", p["creep_law"], LAWS)
         p["fastsim_grid"] = fastsim_grid("fastsim_grid", p["fastsim_grid"])
         p["tables"] = flag("tables", p["tables"])

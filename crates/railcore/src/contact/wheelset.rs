@@ -174,6 +174,32 @@ impl Default for ContactParams {
     }
 }
 
+impl crate::params::Params for ContactParams {
+    const KIND: &'static str = "contact parameter";
+    const EXPECTED: &'static str = "the names of ContactParams::keys(), e.g. \"friction\"";
+
+    /// [`ContactParams::default`].
+    fn defaults() -> Self {
+        Self::default()
+    }
+
+    /// The real values; the creep law and the table grid are chosen by name and flag.
+    fn slots(&mut self) -> Vec<(&'static str, crate::params::Slot<'_>)> {
+        use crate::params::Slot::Real;
+        vec![
+            ("gauge", Real(&mut self.gauge)),
+            ("gauge_depth", Real(&mut self.gauge_depth)),
+            ("inclination", Real(&mut self.inclination)),
+            ("flange_back_distance", Real(&mut self.flange_back_distance)),
+            ("flange_back_position", Real(&mut self.flange_back_position)),
+            ("r0", Real(&mut self.r0)),
+            ("E", Real(&mut self.e)),
+            ("nu", Real(&mut self.nu)),
+            ("friction", Real(&mut self.mu)),
+        ]
+    }
+}
+
 impl ContactParams {
     /// The geometric part.
     pub fn placement(&self) -> Placement {
