@@ -10,7 +10,7 @@ from railwind import _railcore
 from railwind.bridge import PAIRS, Bridge
 from railwind.contact.wheelset import DEFAULTS as CONTACT_DEFAULTS
 from railwind.errors import ConfigError
-from railwind.scenario import PAD_STIFFNESS_DEFAULT, TrackSection
+from railwind.scenario import PAD_STIFFNESS_DEFAULT, Scenario, TrackSection
 from railwind.vehicle import VehicleParams
 
 
@@ -31,12 +31,25 @@ def _contact() -> dict[str, float]:
     return {k: v for k, v in CONTACT_DEFAULTS.items() if isinstance(v, float)}
 
 
+def _system() -> dict[str, float]:
+    # The run settings that the scenario holds with their provenance; the others (ramps,
+    # floor height, couplers) live in the core alone.
+    s = Scenario.default()
+    return {
+        "speed": s.run.speed,
+        "derailment_lift": s.solver.derailment_lift,
+        "cars": s.vehicle.cars,
+        "car_spacing": s.vehicle.car_spacing,
+    }
+
+
 #: The defaults that the Python side holds of each kind, as ``{name: value}``.
 PYTHON_DEFAULTS: dict[str, Callable[[], dict[str, float]]] = {
     "vehicle": lambda: VehicleParams.crh3().flat(),
     "bridge": _bridge,
     "rail_pads": _rail_pads,
     "contact": _contact,
+    "system": _system,
 }
 
 #: The names that the Python side knows of each kind, in order.

@@ -8,13 +8,13 @@ use pyo3::types::PyDict;
 use railcore::bridge::BridgeParams;
 use railcore::contact::ContactParams;
 use railcore::params::Params;
-use railcore::system::RailPads;
+use railcore::system::{RailPads, SystemParams};
 use railcore::vehicle::VehicleParams;
 
 use crate::config_error;
 
 /// The kinds of parameter set.
-const KINDS: [&str; 4] = ["vehicle", "bridge", "rail_pads", "contact"];
+const KINDS: [&str; 5] = ["vehicle", "bridge", "rail_pads", "contact", "system"];
 
 /// The default `(name, value)` pairs of one kind, in file order.
 fn pairs(kind: &str) -> PyResult<Vec<(&'static str, f64)>> {
@@ -23,6 +23,7 @@ fn pairs(kind: &str) -> PyResult<Vec<(&'static str, f64)>> {
         "bridge" => Ok(BridgeParams::defaults().to_pairs()),
         "rail_pads" => Ok(RailPads::defaults().to_pairs()),
         "contact" => Ok(ContactParams::defaults().to_pairs()),
+        "system" => Ok(SystemParams::defaults().to_pairs()),
         _ => Err(config_error(format!(
             "unknown parameter kind {kind:?}; expected one of {KINDS:?}"
         ))),

@@ -40,18 +40,10 @@ fn item<'py, T: FromPyObjectOwned<'py>>(
 
 fn system_params(d: &Bound<'_, PyDict>) -> PyResult<SystemParams> {
     let mut p = SystemParams::default();
-    p.speed = item(d, "speed", p.speed)?;
-    p.x_start = item(d, "x_start", p.x_start)?;
-    p.derailment_lift = item(d, "derailment_lift", p.derailment_lift)?;
-    p.report_span = item(d, "report_span", p.report_span)?;
-    p.floor_height = item(d, "floor_height", p.floor_height)?;
-    p.irregularity_ramp = item(d, "irregularity_ramp", p.irregularity_ramp)?;
-    p.wind_ramp = item(d, "wind_ramp", p.wind_ramp)?;
-    p.cars = item(d, "cars", p.cars)?;
-    p.car_spacing = item(d, "car_spacing", p.car_spacing)?;
-    p.coupler_stiffness = item(d, "coupler_stiffness", p.coupler_stiffness)?;
-    p.coupler_damping = item(d, "coupler_damping", p.coupler_damping)?;
-    p.coupler_height = item(d, "coupler_height", p.coupler_height)?;
+    for key in SystemParams::keys() {
+        let value = item(d, key, p.get(key).map_err(to_py)?)?;
+        p.set(key, value).map_err(to_py)?;
+    }
     p.rail_pads = rail_pads(d)?;
     Ok(p)
 }

@@ -63,3 +63,32 @@ impl Default for SystemParams {
         }
     }
 }
+
+impl crate::params::Params for SystemParams {
+    const KIND: &'static str = "run setting";
+    const EXPECTED: &'static str = "the names of SystemParams::keys(), e.g. \"speed\"";
+
+    /// [`SystemParams::default`].
+    fn defaults() -> Self {
+        Self::default()
+    }
+
+    /// The scalar settings; the rail-pad layer is its own parameter set.
+    fn slots(&mut self) -> Vec<(&'static str, crate::params::Slot<'_>)> {
+        use crate::params::Slot::{Count, Real};
+        vec![
+            ("speed", Real(&mut self.speed)),
+            ("x_start", Real(&mut self.x_start)),
+            ("derailment_lift", Real(&mut self.derailment_lift)),
+            ("report_span", Count(&mut self.report_span)),
+            ("floor_height", Real(&mut self.floor_height)),
+            ("irregularity_ramp", Real(&mut self.irregularity_ramp)),
+            ("wind_ramp", Real(&mut self.wind_ramp)),
+            ("cars", Count(&mut self.cars)),
+            ("car_spacing", Real(&mut self.car_spacing)),
+            ("coupler_stiffness", Real(&mut self.coupler_stiffness)),
+            ("coupler_damping", Real(&mut self.coupler_damping)),
+            ("coupler_height", Real(&mut self.coupler_height)),
+        ]
+    }
+}
