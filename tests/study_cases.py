@@ -108,9 +108,16 @@ INTERRUPT_AT = "speed=50-scf-s0"
 
 def interrupting(case):
     """:func:`timed_summary`, and in case :data:`INTERRUPT_AT` a SIGINT to the study leader
-    (the pid in ``RAILWIND_TEST_LEADER``), as a Ctrl-C while that case runs."""
+    (the pid in ``RAILWIND_TEST_LEADER``), as a Ctrl-C while that case runs. That case goes
+    on for a second after the signal and every case takes 0.2 s, so that the leader handles
+    the signal while cases are left, however fast or loaded the machine. The signal waits
+    0.5 s into the case: the leader ignores SIGINT for the instant in which it submits the
+    next case (:func:`railwind._pool.submit`), as a worker starts this one."""
     if case.name == INTERRUPT_AT:
+        time.sleep(0.5)
         os.kill(int(os.environ["RAILWIND_TEST_LEADER"]), signal.SIGINT)
+        time.sleep(1.0)
+    time.sleep(0.2)
     return timed_summary(case)
 
 
